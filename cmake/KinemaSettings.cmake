@@ -1,0 +1,38 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: Kinema contributors
+# Compiler settings shared by every target.
+
+# Native and wasm results must agree bit for bit: no fused multiply-add contraction natively
+# (wasm has no FMA), and no fast-math anywhere.
+add_library(kinema_settings INTERFACE)
+target_compile_options(kinema_settings INTERFACE -ffp-contract=off -Wall -Wextra -Wpedantic -Wshadow)
+# Asserts are on in Debug and RelWithDebInfo (CMake defines NDEBUG for RelWithDebInfo too).
+target_compile_definitions(kinema_settings INTERFACE
+  $<$<CONFIG:Debug,RelWithDebInfo>:KINEMA_ENABLE_ASSERTS=1>)
+
+if(KINEMA_SANITIZE)
+  target_compile_options(kinema_settings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                         -fno-sanitize-recover=undefined)
+  target_link_options(kinema_settings INTERFACE -fsanitize=address,undefined)
+endif()
+
+if(EMSCRIPTEN)
+  if(KINEMA_WASM_SIMD)
+    target_compile_options(kinema_settings INTERFACE -msimd128)
+    target_link_options(kinema_settings INTERFACE -msimd128)
+  endif()
+  target_link_options(kinema_settings INTERFACE -sALLOW_MEMORY_GROWTH=1)
+else()
+  find_package(Threads REQUIRED)
+  target_link_libraries(kinema_settings INTERFACE Threads::Threads)
+endif()
+
+# Every library target gets the same shape: kinema_<module> with the alias kinema::<module>.
+function(kinema_add_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  add_library(kinema_${name} STATIC ${ARG_SOURCES})
+  add_library(kinema::${name} ALIAS kinema_${name})
+  target_include_directories(kinema_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include
+                             PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(kinema_${name} PUBLIC kinema_settings ${ARG_DEPENDS})
+endfunction()

@@ -1,0 +1,162 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: Kinema contributors
+#pragma once
+// Arc length and constant-speed travel for any curve that has domain() and derivative(u).
+// Lengths are integrals of the speed |c'(u)| by adaptive Gauss-Legendre quadrature: an 8-point rule
+// on an interval is compared with the same rule on its two halves, and halves whose difference is
+// above the tolerance are split again. The 8-point rule is exact for polynomials of degree 15, so on
+// smooth curves a single split usually suffices; the difference test over-estimates the error of the
+// halves by orders of magnitude, so the tolerance is met with a wide margin.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+#include "kinema/core/assert.h"
+#include "kinema/curve/types.h"
+
+namespace kinema::curve {
+
+/// A curve whose length can be measured: any Kinema curve type.
+template <class C>
+concept DifferentiableCurve = requires(const C& c, double u) {
+  { c.domain() } -> std::convertible_to<Domain>;
+  c.derivative(u);
+  c.evaluate(u);
+};
+
+namespace detail {
+// Gauss-Legendre nodes and weights on [-1, 1], 8 points (Abramowitz and Stegun, Table 25.4).
+inline constexpr std::array<double, 4> kGl8X{0.1834346424956498049, 0.5255324099163289858,
+                                            0.7966664774136267396, 0.9602898564975362317};
+inline constexpr std::array<double, 4> kGl8W{0.3626837833783619830, 0.3137066458778872873,
+                                            0.2223810344533744706, 0.1012285362903762591};
+
+template <class Speed>
+double gauss_legendre_8(const Speed& speed, double a, double b) {
+  const double half = 0.5 * (b - a);
+  const double mid = 0.5 * (a + b);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const double dx = half * kGl8X[i];
+    sum += kGl8W[i] * (speed(mid - dx) + speed(mid + dx));
+  }
+  return sum * half;
+}
+
+template <class Speed>
+double adaptive_length(const Speed& speed, double a, double b, double whole, double abs_tol, int depth) {
+  const double mid = 0.5 * (a + b);
+  const double left = gauss_legendre_8(speed, a, mid);
+  const double right = gauss_legendre_8(speed, mid, b);
+  const double halves = left + right;
+  if (depth <= 0 || std::abs(halves - whole) <= abs_tol) return halves;
+  return adaptive_length(speed, a, mid, left, 0.5 * abs_tol, depth - 1) +
+         adaptive_length(speed, mid, b, right, 0.5 * abs_tol, depth - 1);
+}
+}  // namespace detail
+
+/// The integral of speed(u) over [a, b] to relative accuracy rel_tol.
+template <class Speed>
+double integrate_speed(const Speed& speed, double a, double b, double rel_tol = 1e-9) {
+  if (!(b > a)) return 0.0;
+  const double whole = detail::gauss_legendre_8(speed, a, b);
+  // An absolute floor keeps a zero-length curve (all points equal) from recursing to the limit.
+  const double abs_tol = std::max(rel_tol * std::abs(whole), 1e-300);
+  return detail::adaptive_length(speed, a, b, whole, abs_tol, 24);
+}
+
+/// Length of the part [u0, u1] of a curve.
+template <DifferentiableCurve C>
+double arc_length(const C& curve, double u0, double u1, double rel_tol = 1e-9) {
+  return integrate_speed([&](double u) { return glm::length(curve.derivative(u)); }, u0, u1, rel_tol);
+}
+
+/// Length of the whole curve.
+template <DifferentiableCurve C>
+double arc_length(const C& curve, double rel_tol = 1e-9) {
+  const Domain d = curve.domain();
+  return arc_length(curve, d.begin, d.end, rel_tol);
+}
+
+/// A table of arc length against parameter, for reparametrisation by length: a point that advances
+/// its length s at a steady rate travels at constant speed. The table holds the length at evenly
+/// spaced parameters; a query finds its interval in the table and solves L(u) = s there by Newton's
+/// method on L'(u) = |c'(u)|, safeguarded by bisection, so answers are exact to ~1e-12 relative,
+/// not interpolated.
+template <DifferentiableCurve C>
+class ArcLengthTable {
+ public:
+  /// A table over `curve` with `intervals` intervals (>= 1). The table keeps a copy of the curve.
+  explicit ArcLengthTable(C curve, int intervals = 64) : curve_(std::move(curve)) {
+    KINEMA_ASSERT(intervals >= 1, "an arc-length table needs at least one interval");
+    const Domain d = curve_.domain();
+    const int n = std::max(1, intervals);
+    params_.resize(static_cast<std::size_t>(n) + 1);
+    lengths_.resize(params_.size());
+    for (int i = 0; i <= n; ++i) params_[static_cast<std::size_t>(i)] = d.at_fraction(static_cast<double>(i) / n);
+    params_.back() = d.end;
+    lengths_[0] = 0.0;
+    for (std::size_t i = 1; i < params_.size(); ++i)
+      lengths_[i] = lengths_[i - 1] + curve::arc_length(curve_, params_[i - 1], params_[i], 1e-12);
+  }
+
+  [[nodiscard]] const C& curve() const noexcept { return curve_; }
+  /// Total length of the curve.
+  [[nodiscard]] double length() const noexcept { return lengths_.back(); }
+
+  /// Length from the start of the domain to u (u clamped to the domain).
+  [[nodiscard]] double length_at(double u) const {
+    u = std::clamp(u, params_.front(), params_.back());
+    const std::size_t i = interval_of_parameter(u);
+    return lengths_[i] + curve::arc_length(curve_, params_[i], u, 1e-12);
+  }
+
+  /// The parameter at which the length from the start is s (s clamped to [0, length()]).
+  [[nodiscard]] double parameter_at_length(double s) const {
+    if (!(s > 0.0)) return params_.front();
+    if (s >= length()) return params_.back();
+    // The last table entry with length <= s.
+    const auto it = std::upper_bound(lengths_.begin(), lengths_.end(), s);
+    const std::size_t i = static_cast<std::size_t>(std::distance(lengths_.begin(), it)) - 1;
+    double lo = params_[i], hi = params_[i + 1];
+    const double span = lengths_[i + 1] - lengths_[i];
+    double u = span > 0.0 ? lo + (hi - lo) * (s - lengths_[i]) / span : lo;
+    for (int iter = 0; iter < 40; ++iter) {
+      const double g = lengths_[i] + curve::arc_length(curve_, params_[i], u, 1e-13) - s;
+      if (g > 0.0) hi = u; else lo = u;
+      if (std::abs(g) <= 1e-14 * std::max(1.0, length())) break;
+      const double speed = glm::length(curve_.derivative(u));
+      double next = speed > 0.0 ? u - g / speed : 0.5 * (lo + hi);
+      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+      if (next == u) break;
+      u = next;
+    }
+    return u;
+  }
+
+  /// The parameter at a fraction f in [0, 1] of the total length.
+  [[nodiscard]] double parameter_at_fraction(double f) const { return parameter_at_length(f * length()); }
+
+  /// The point at a fraction f of the total length: constant-speed travel as f grows steadily.
+  [[nodiscard]] auto point_at_fraction(double f) const { return curve_.evaluate(parameter_at_fraction(f)); }
+
+  /// Parameters of the table, evenly spaced over the domain.
+  [[nodiscard]] const std::vector<double>& parameters() const noexcept { return params_; }
+  /// Length from the start at each table parameter.
+  [[nodiscard]] const std::vector<double>& lengths() const noexcept { return lengths_; }
+
+ private:
+  [[nodiscard]] std::size_t interval_of_parameter(double u) const {
+    const auto it = std::upper_bound(params_.begin(), params_.end(), u);
+    const auto i = static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, std::distance(params_.begin(), it) - 1));
+    return std::min(i, params_.size() - 2);
+  }
+
+  C curve_;
+  std::vector<double> params_;
+  std::vector<double> lengths_;
+};
+
+}  // namespace kinema::curve

@@ -1,0 +1,4 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: Kinema contributors
+add_subdirectory(core)
+add_subdirectory(curve)

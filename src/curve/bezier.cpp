@@ -1,0 +1,277 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: Kinema contributors
+#include "kinema/curve/bezier.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "curve/bernstein_roots.h"
+#include "curve/validate.h"
+#include "kinema/core/assert.h"
+#include "kinema/curve/arc_length.h"
+
+namespace kinema::curve {
+
+double bernstein(int n, int i, double u) noexcept {
+  if (i < 0 || i > n) return 0.0;
+  // C(n, i) by the multiplicative formula, exact in double for every degree used in practice.
+  double binom = 1.0;
+  for (int k = 1; k <= i; ++k) binom = binom * (n - i + k) / k;
+  return binom * std::pow(u, i) * std::pow(1.0 - u, n - i);
+}
+
+void bernstein_all(int n, double u, std::span<double> out) noexcept {
+  KINEMA_ASSERT(out.size() == static_cast<std::size_t>(n) + 1, "bernstein_all needs n + 1 outputs");
+  // The triangle B_i^r = (1 - u) B_i^{r-1} + u B_{i-1}^{r-1}: no powers, no binomials.
+  out[0] = 1.0;
+  const double v = 1.0 - u;
+  for (int r = 1; r <= n; ++r) {
+    double saved = 0.0;
+    for (int i = 0; i < r; ++i) {
+      const double t = out[static_cast<std::size_t>(i)];
+      out[static_cast<std::size_t>(i)] = saved + v * t;
+      saved = u * t;
+    }
+    out[static_cast<std::size_t>(r)] = saved;
+  }
+}
+
+template <int D>
+Result<BezierCurve<D>> BezierCurve<D>::create(std::vector<Vec> control_points) {
+  if (auto s = detail::check_count(control_points.size(), 2, "control points", "a Bezier curve"); !s)
+    return tl::unexpected(s.error());
+  if (auto s = detail::check_finite<D>(control_points, "control point"); !s) return tl::unexpected(s.error());
+  return BezierCurve(std::move(control_points));
+}
+
+namespace {
+// de Casteljau over a scratch buffer: on the stack for degree < 16, on the heap above.
+template <int D, class Fn>
+auto with_scratch(std::size_t n, Fn&& fn) {
+  if (n <= 16) {
+    std::array<VecN<D>, 16> buf;
+    return fn(std::span<VecN<D>>(buf.data(), n));
+  }
+  std::vector<VecN<D>> buf(n);
+  return fn(std::span<VecN<D>>(buf));
+}
+
+template <int D>
+VecN<D> de_casteljau(std::span<const VecN<D>> p, double u) {
+  return with_scratch<D>(p.size(), [&](std::span<VecN<D>> t) {
+    std::copy(p.begin(), p.end(), t.begin());
+    const double v = 1.0 - u;
+    for (std::size_t r = 1; r < t.size(); ++r)
+      for (std::size_t i = 0; i + r < t.size(); ++i) t[i] = v * t[i] + u * t[i + 1];
+    return t[0];
+  });
+}
+
+// Forward differences of order `order` scaled to derivatives: the control points of d^k c / du^k.
+template <int D>
+VecN<D> derivative_at(std::span<const VecN<D>> p, int order, double u) {
+  const int n = static_cast<int>(p.size()) - 1;
+  if (order > n) return VecN<D>(0.0);
+  return with_scratch<D>(p.size(), [&](std::span<VecN<D>> t) {
+    std::copy(p.begin(), p.end(), t.begin());
+    double scale = 1.0;
+    for (int k = 0; k < order; ++k) {
+      for (int i = 0; i + k < n; ++i) t[static_cast<std::size_t>(i)] = t[static_cast<std::size_t>(i) + 1] - t[static_cast<std::size_t>(i)];
+      scale *= n - k;
+    }
+    return scale * de_casteljau<D>(std::span<const VecN<D>>(t.data(), static_cast<std::size_t>(n - order) + 1), u);
+  });
+}
+}  // namespace
+
+template <int D>
+typename BezierCurve<D>::Vec BezierCurve<D>::evaluate(double u) const noexcept {
+  return de_casteljau<D>(points_, u);
+}
+
+template <int D>
+typename BezierCurve<D>::Vec BezierCurve<D>::evaluate_bernstein(double u) const noexcept {
+  Vec sum(0.0);
+  const int n = degree();
+  for (int i = 0; i <= n; ++i) sum += bernstein(n, i, u) * points_[static_cast<std::size_t>(i)];
+  return sum;
+}
+
+template <int D>
+typename BezierCurve<D>::Vec BezierCurve<D>::derivative(double u) const noexcept {
+  return derivative_at<D>(points_, 1, u);
+}
+
+template <int D>
+typename BezierCurve<D>::Vec BezierCurve<D>::second_derivative(double u) const noexcept {
+  return derivative_at<D>(points_, 2, u);
+}
+
+template <int D>
+BezierCurve<D> BezierCurve<D>::derivative_curve() const {
+  const int n = degree();
+  std::vector<Vec> q;
+  if (n == 1) {
+    // A line's derivative is a constant: keep two equal points so the result is still a curve.
+    q.assign(2, points_[1] - points_[0]);
+  } else {
+    for (int i = 0; i < n; ++i)
+      q.push_back(static_cast<double>(n) * (points_[static_cast<std::size_t>(i) + 1] - points_[static_cast<std::size_t>(i)]));
+  }
+  return BezierCurve(std::move(q));
+}
+
+template <int D>
+std::pair<BezierCurve<D>, BezierCurve<D>> BezierCurve<D>::split(double u) const {
+  std::vector<Vec> t = points_;
+  const std::size_t n = t.size();
+  std::vector<Vec> left(n), right(n);
+  left[0] = t[0];
+  right[n - 1] = t[n - 1];
+  for (std::size_t r = 1; r < n; ++r) {
+    for (std::size_t i = 0; i + r < n; ++i) t[i] = (1.0 - u) * t[i] + u * t[i + 1];
+    left[r] = t[0];
+    right[n - 1 - r] = t[n - 1 - r];
+  }
+  return {BezierCurve(std::move(left)), BezierCurve(std::move(right))};
+}
+
+template <int D>
+BezierCurve<D> BezierCurve<D>::elevate() const {
+  const std::size_t n = points_.size();  // degree + 1
+  std::vector<Vec> q(n + 1);
+  q[0] = points_[0];
+  q[n] = points_[n - 1];
+  for (std::size_t i = 1; i < n; ++i) {
+    const double a = static_cast<double>(i) / static_cast<double>(n);
+    q[i] = a * points_[i - 1] + (1.0 - a) * points_[i];
+  }
+  return BezierCurve(std::move(q));
+}
+
+template <int D>
+Box<D> BezierCurve<D>::bounding_box() const {
+  Box<D> box{glm::min(points_.front(), points_.back()), glm::max(points_.front(), points_.back())};
+  const int n = degree();
+  if (n < 2) return box;
+  for (int k = 0; k < D; ++k) {
+    // Extrema on axis k are the roots of the k-th coordinate of the hodograph.
+    std::vector<double> h(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i)
+      h[static_cast<std::size_t>(i)] = points_[static_cast<std::size_t>(i) + 1][k] - points_[static_cast<std::size_t>(i)][k];
+    for (double u : detail::bernstein_roots(h)) {
+      const Vec p = evaluate(u);
+      box.min = glm::min(box.min, p);
+      box.max = glm::max(box.max, p);
+    }
+  }
+  return box;
+}
+
+template <int D>
+ClosestPoint<D> BezierCurve<D>::closest_point(const Vec& p) const {
+  // The closest point is an end point or a root of f(u) = (c(u) - p) . c'(u). Sample f densely
+  // enough to separate its roots (it has degree 2n - 1), then refine each sign change by Newton's
+  // method safeguarded by bisection.
+  const int samples = std::max(16, 8 * degree());
+  ClosestPoint<D> best{0.0, points_.front(), glm::length(points_.front() - p)};
+  auto consider = [&](double u) {
+    const Vec c = evaluate(u);
+    const double d = glm::length(c - p);
+    if (d < best.distance) best = {u, c, d};
+  };
+  consider(1.0);
+  auto f = [&](double u) { return glm::dot(evaluate(u) - p, derivative(u)); };
+  double u0 = 0.0, f0 = f(0.0);
+  for (int s = 1; s <= samples; ++s) {
+    const double u1 = static_cast<double>(s) / samples;
+    const double f1 = f(u1);
+    if (f0 < 0.0 && f1 >= 0.0) {  // distance stops decreasing: a local minimum inside
+      double lo = u0, hi = u1, u = 0.5 * (lo + hi);
+      for (int it = 0; it < 60; ++it) {
+        const double fu = f(u);
+        if (fu < 0.0) lo = u; else hi = u;
+        const Vec d1 = derivative(u);
+        const double df = glm::dot(d1, d1) + glm::dot(evaluate(u) - p, second_derivative(u));
+        double next = df > 0.0 ? u - fu / df : 0.5 * (lo + hi);
+        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+        if (std::abs(next - u) < 1e-15) { u = next; break; }
+        u = next;
+      }
+      consider(u);
+    }
+    u0 = u1;
+    f0 = f1;
+  }
+  return best;
+}
+
+template <int D>
+double BezierCurve<D>::arc_length(double rel_tol) const {
+  return curve::arc_length(*this, 0.0, 1.0, rel_tol);
+}
+
+template <int D>
+double BezierCurve<D>::arc_length(double u0, double u1, double rel_tol) const {
+  return curve::arc_length(*this, u0, u1, rel_tol);
+}
+
+template <int D>
+CubicBezier<D>::CubicBezier(const Vec& p0, const Vec& p1, const Vec& p2, const Vec& p3) noexcept
+    : p_{p0, p1, p2, p3} {
+  k_[0] = p0;
+  k_[1] = 3.0 * (p1 - p0);
+  k_[2] = 3.0 * (p2 - 2.0 * p1 + p0);
+  k_[3] = p3 - p0 + 3.0 * (p1 - p2);
+}
+
+template <int D>
+void CubicBezier<D>::evaluate(std::span<const double> u, std::span<Vec> out) const noexcept {
+  KINEMA_ASSERT(out.size() >= u.size(), "CubicBezier::evaluate needs one output per parameter");
+  // Coordinate-major loops over flat doubles let the compiler vectorise across parameters.
+  double* o = &out[0][0];
+  const std::size_t n = u.size();
+  for (int k = 0; k < D; ++k) {
+    const double a = k_[0][k], b = k_[1][k], c = k_[2][k], d = k_[3][k];
+    for (std::size_t i = 0; i < n; ++i) {
+      const double t = u[i];
+      o[i * D + static_cast<std::size_t>(k)] = a + t * (b + t * (c + t * d));
+    }
+  }
+}
+
+template <int D>
+void CubicBezier<D>::sample_uniform(std::span<Vec> out) const noexcept {
+  KINEMA_ASSERT(out.size() >= 2, "sample_uniform needs at least two outputs");
+  const double step = 1.0 / static_cast<double>(out.size() - 1);
+  double* o = &out[0][0];
+  const std::size_t n = out.size();
+  for (int k = 0; k < D; ++k) {
+    const double a = k_[0][k], b = k_[1][k], c = k_[2][k], d = k_[3][k];
+    for (std::size_t i = 0; i < n; ++i) {
+      const double t = static_cast<double>(i) * step;
+      o[i * D + static_cast<std::size_t>(k)] = a + t * (b + t * (c + t * d));
+    }
+  }
+  out[n - 1] = p_[3];
+}
+
+template <int D>
+double CubicBezier<D>::arc_length(double rel_tol) const noexcept {
+  return curve::arc_length(*this, 0.0, 1.0, rel_tol);
+}
+
+template <int D>
+BezierCurve<D> CubicBezier<D>::to_bezier() const {
+  return *BezierCurve<D>::create({p_[0], p_[1], p_[2], p_[3]});
+}
+
+template class BezierCurve<1>;
+template class BezierCurve<2>;
+template class BezierCurve<3>;
+template class CubicBezier<1>;
+template class CubicBezier<2>;
+template class CubicBezier<3>;
+
+}  // namespace kinema::curve

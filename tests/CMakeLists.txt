@@ -1,0 +1,42 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: Kinema contributors
+# One test executable per module. Natively each test case is its own CTest test; under Emscripten
+# the executable is a .cjs script that ctest runs under node (CMAKE_CROSSCOMPILING_EMULATOR).
+include(GoogleTest)
+
+function(kinema_add_test_suite name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  if(EMSCRIPTEN)
+    set_target_properties(${name} PROPERTIES SUFFIX ".cjs")
+    target_link_options(${name} PRIVATE -sENVIRONMENT=node -sEXIT_RUNTIME=1 -sNODERAWFS=1)
+    add_test(NAME ${name} COMMAND ${name})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
+endfunction()
+
+kinema_add_test_suite(kinema_core_tests
+  SOURCES core/assert_test.cpp core/random_test.cpp core/result_test.cpp core/task_test.cpp
+  DEPENDS kinema::core)
+
+kinema_add_test_suite(kinema_curve_tests
+  SOURCES curve/arc_length_test.cpp curve/bezier_test.cpp curve/bspline_test.cpp curve/catmull_rom_test.cpp
+          curve/convert_test.cpp curve/frames_test.cpp curve/hermite_test.cpp curve/linear_test.cpp
+          curve/polynomial_test.cpp curve/spline_test.cpp
+  DEPENDS kinema::curve)
+
+# The same curve samples hashed by the native and the wasm build: the two must agree bit for bit.
+add_executable(kinema_sample_hash tools/sample_hash.cpp)
+target_link_libraries(kinema_sample_hash PRIVATE kinema::curve)
+if(EMSCRIPTEN)
+  set_target_properties(kinema_sample_hash PROPERTIES SUFFIX ".cjs")
+  target_link_options(kinema_sample_hash PRIVATE -sENVIRONMENT=node -sEXIT_RUNTIME=1)
+elseif(KINEMA_WASM_BUILD_DIR)
+  add_test(NAME native_and_wasm_give_identical_curve_samples
+           COMMAND ${CMAKE_COMMAND} -DNATIVE=$<TARGET_FILE:kinema_sample_hash>
+                   -DWASM=${KINEMA_WASM_BUILD_DIR}/tests/kinema_sample_hash.cjs
+                   -P ${PROJECT_SOURCE_DIR}/tests/tools/compare_hashes.cmake)
+endif()

@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: Kinema contributors
+#include "kinema/curve/arc_length.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "curve/test_curves.h"
+#include "kinema/curve/bezier.h"
+#include "kinema/curve/catmull_rom.h"
+
+namespace kinema::curve {
+namespace {
+
+// A circle of radius r traversed with a non-uniform speed: u -> angle u^2 (pi/2) for u in [0, 1].
+struct QuarterCircle {
+  double r = 2.0;
+  Domain domain() const { return {0.0, 1.0}; }
+  Vec2 evaluate(double u) const {
+    const double a = u * u * std::numbers::pi / 2.0;
+    return {r * std::cos(a), r * std::sin(a)};
+  }
+  Vec2 derivative(double u) const {
+    const double a = u * u * std::numbers::pi / 2.0, da = u * std::numbers::pi;
+    return {-r * std::sin(a) * da, r * std::cos(a) * da};
+  }
+};
+
+TEST(ArcLength, QuarterCircleHasLengthPiROverTwo) {
+  EXPECT_NEAR(arc_length(QuarterCircle{}), std::numbers::pi, 1e-12);
+}
+
+TEST(ArcLengthTable, GivesConstantSpeedTravel) {
+  const ArcLengthTable<QuarterCircle> table(QuarterCircle{}, 16);
+  EXPECT_NEAR(table.length(), std::numbers::pi, 1e-12);
+  for (double f = 0.0; f <= 1.0; f += 0.05) {
+    // Exact answer: the angle is f pi/2, so u = sqrt(f).
+    EXPECT_NEAR(table.parameter_at_fraction(f), std::sqrt(f), 1e-9) << f;
+    EXPECT_NEAR(table.length_at(table.parameter_at_fraction(f)), f * table.length(), 1e-10);
+  }
+}
+
+TEST(ArcLengthTable, EqualStepsInLengthAreEqualStepsAlongTheCurve) {
+  const auto p = testing::lecture_bezier_points();
+  const ArcLengthTable<CubicBezier<2>> table(CubicBezier<2>(p[0], p[1], p[2], p[3]));
+  const int steps = 1000;
+  std::vector<double> chords;
+  Vec2 prev = table.point_at_fraction(0.0);
+  for (int i = 1; i <= steps; ++i) {
+    const Vec2 q = table.point_at_fraction(static_cast<double>(i) / steps);
+    chords.push_back(glm::length(q - prev));
+    prev = q;
+  }
+  const double step = table.length() / steps;
+  for (double c : chords) EXPECT_NEAR(c, step, 1e-3 * step);
+  EXPECT_EQ(table.parameter_at_fraction(0.0), 0.0);
+  EXPECT_EQ(table.parameter_at_fraction(1.0), 1.0);
+}
+
+TEST(ArcLength, SplineLengthIsTheSumOfItsSegments) {
+  const auto c = CatmullRomSpline<2>::create(testing::zigzag(), 0.5);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < c->segment_count(); ++i) sum += c->segment(i).arc_length();
+  EXPECT_NEAR(arc_length(*c), sum, 1e-9 * sum);
+}
+
+}  // namespace
+}  // namespace kinema::curve
