@@ -17,6 +17,10 @@ if(KINEMA_SANITIZE)
 endif()
 
 if(EMSCRIPTEN)
+  # Native wasm exception handling (zero cost when nothing throws), for every target, GoogleTest
+  # included: Result<T> is the error path, but the task system and the tests rely on exceptions.
+  add_compile_options(-fwasm-exceptions)
+  add_link_options(-fwasm-exceptions)
   if(KINEMA_WASM_SIMD)
     target_compile_options(kinema_settings INTERFACE -msimd128)
     target_link_options(kinema_settings INTERFACE -msimd128)

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "curve/validate.h"
+#include "kinema/core/format.h"
 #include "kinema/core/assert.h"
 
 namespace kinema::curve {
@@ -84,14 +85,14 @@ Result<BSpline<D>> BSpline<D>::create(int degree, std::vector<Vec> points, std::
   for (std::size_t i = 0; i < m; ++i) {
     if (!std::isfinite(knots[i])) return fail("knot " + std::to_string(i) + " is not a finite number");
     if (i > 0 && knots[i] < knots[i - 1])
-      return fail("knots must not decrease: knot " + std::to_string(i) + " (" + std::to_string(knots[i]) +
-                  ") is less than knot " + std::to_string(i - 1) + " (" + std::to_string(knots[i - 1]) + ")");
+      return fail("knots must not decrease: knot " + std::to_string(i) + " (" + to_text(knots[i]) +
+                  ") is less than knot " + std::to_string(i - 1) + " (" + to_text(knots[i - 1]) + ")");
   }
   for (std::size_t i = 0; i < m;) {
     std::size_t j = i;
     while (j < m && knots[j] == knots[i]) ++j;
     if (j - i > static_cast<std::size_t>(degree) + 1)
-      return fail("knot " + std::to_string(knots[i]) + " is repeated " + std::to_string(j - i) +
+      return fail("knot " + to_text(knots[i]) + " is repeated " + std::to_string(j - i) +
                   " times; at most degree + 1 = " + std::to_string(degree + 1) + " are allowed");
     i = j;
   }
@@ -189,8 +190,8 @@ template <int D>
 Result<BSpline<D>> BSpline<D>::insert_knot(double u) const {
   const Domain d = domain();
   if (!(u >= d.begin && u <= d.end))
-    return fail("a knot can be inserted only inside the domain [" + std::to_string(d.begin) + ", " +
-                std::to_string(d.end) + "], got " + std::to_string(u));
+    return fail("a knot can be inserted only inside the domain [" + to_text(d.begin) + ", " +
+                to_text(d.end) + "], got " + to_text(u));
   const auto p = static_cast<std::size_t>(degree_);
   const std::size_t k = find_span(u);
   // Boehm: Q_i = (1 - a_i) P_{i-1} + a_i P_i for k - p < i <= k, a_i = (u - u_i) / (u_{i+p} - u_i).

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "curve/validate.h"
+#include "kinema/core/format.h"
 #include "kinema/core/assert.h"
 #include "kinema/curve/convert.h"
 
@@ -18,7 +19,7 @@ Result<CatmullRomSpline<D>> CatmullRomSpline<D>::create(std::vector<Vec> points,
     return tl::unexpected(s.error());
   if (auto s = detail::check_finite<D>(points, "point"); !s) return tl::unexpected(s.error());
   if (!(alpha >= 0.0 && alpha <= 1.0))
-    return fail("alpha must be in [0, 1] (0 uniform, 0.5 centripetal, 1 chordal), got " + std::to_string(alpha));
+    return fail("alpha must be in [0, 1] (0 uniform, 0.5 centripetal, 1 chordal), got " + to_text(alpha));
   const std::size_t n = points.size();
   if (alpha > 0.0)
     for (std::size_t i = 0; i + (closed ? 0 : 1) < n; ++i)

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <string>
 
+#include "kinema/core/format.h"
+
 namespace kinema::curve {
 
 template <int D>
@@ -17,8 +19,8 @@ Result<LinearPath<D>> LinearPath<D>::create(std::vector<TimedPoint<D>> keys) {
       if (!std::isfinite(keys[i].value[k]))
         return fail("key " + std::to_string(i) + " has a coordinate that is not a finite number");
     if (i > 0 && !(keys[i].t > keys[i - 1].t))
-      return fail("key times must increase: key " + std::to_string(i) + " (t = " + std::to_string(keys[i].t) +
-                  ") is not after key " + std::to_string(i - 1) + " (t = " + std::to_string(keys[i - 1].t) + ")");
+      return fail("key times must increase: key " + std::to_string(i) + " (t = " + to_text(keys[i].t) +
+                  ") is not after key " + std::to_string(i - 1) + " (t = " + to_text(keys[i - 1].t) + ")");
   }
   return LinearPath(std::move(keys));
 }

@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: Kinema contributors
+// kinema: the command-line tool. Each capability adds a subcommand.
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "curve_command.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"kinema: key-frame animation, curves and splines, particles and fluids.\n"
+               "Run `kinema COMMAND --help` for the options of a command."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "kinema 0.1.0");
+
+  kinema::cli::CurveOptions curve_options;
+  CLI::App* curve = kinema::cli::add_curve_command(app, curve_options);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;  // every usage error exits with status 2, as documented
+  }
+  if (curve->parsed()) {
+    curve_options.degree_given = curve->count("--degree") > 0;
+    return kinema::cli::run_curve_command(curve_options);
+  }
+  return 2;
+}
