@@ -29,7 +29,7 @@ kinema_add_test_suite(kinema_curve_tests
   DEPENDS kinema::curve)
 
 # The same curve samples hashed by the native and the wasm build: the two must agree bit for bit.
-add_executable(kinema_sample_hash tools/sample_hash.cpp)
+add_executable(kinema_sample_hash tools/sample_hash.cpp tools/curve_sample_hash.cpp)
 target_link_libraries(kinema_sample_hash PRIVATE kinema::curve)
 if(EMSCRIPTEN)
   set_target_properties(kinema_sample_hash PROPERTIES SUFFIX ".cjs")

@@ -1,49 +1,13 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: Kinema contributors
-// Prints a 64-bit FNV-1a hash of the bits of many curve samples. The native and the wasm build run
-// this same program; the hashes must be equal (bit-identical results, -ffp-contract=off).
+// Prints curve_sample_hash(): the native and the wasm build run this same program, and the hashes
+// must be equal (bit-identical results, -ffp-contract=off).
 #include <cinttypes>
 #include <cstdio>
-#include <cstring>
 
-#include "kinema/curve/arc_length.h"
-#include "kinema/curve/bspline.h"
-#include "kinema/curve/catmull_rom.h"
-#include "kinema/curve/spline.h"
-
-using namespace kinema;
-using namespace kinema::curve;
-
-namespace {
-std::uint64_t g_hash = 0xcbf29ce484222325ULL;
-void mix(double x) {
-  unsigned char b[8];
-  std::memcpy(b, &x, 8);
-  for (unsigned char c : b) g_hash = (g_hash ^ c) * 0x100000001b3ULL;
-}
-void mix(const Vec3& v) { mix(v.x); mix(v.y); mix(v.z); }
-}  // namespace
+#include "curve_sample_hash.h"
 
 int main() {
-  const std::vector<Vec3> pts{{0, 0, 0}, {1, 2, 0.5}, {3, 2.5, -1}, {4, 0.5, 2}, {6, 1, 0}, {7, 3, 1}};
-  const auto bez = BezierCurve<3>::create(pts);
-  const CubicBezier<3> cubic(pts[0], pts[1], pts[2], pts[3]);
-  const auto cr = CatmullRomSpline<3>::create(pts, 0.5);
-  const auto bs = BSpline<3>::uniform(3, pts);
-  const auto nat = interpolating_spline<3>(pts, Continuity::kC2);
-  for (int i = 0; i <= 1000; ++i) {
-    const double f = i / 1000.0;
-    mix(bez->evaluate(f));
-    mix(bez->derivative(f));
-    mix(cubic.evaluate(f));
-    mix(cr->evaluate(cr->domain().at_fraction(f)));
-    mix(bs->evaluate(bs->domain().at_fraction(f)));
-    mix(nat->evaluate(nat->domain().at_fraction(f)));
-  }
-  mix(bez->arc_length());
-  mix(arc_length(*cr));
-  const ArcLengthTable<CatmullRomSpline<3>> table(*cr);
-  for (int i = 0; i <= 100; ++i) mix(table.parameter_at_fraction(i / 100.0));
-  std::printf("%016" PRIx64 "\n", g_hash);
+  std::printf("%016" PRIx64 "\n", kinema::testing::curve_sample_hash());
   return 0;
 }

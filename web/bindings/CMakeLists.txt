@@ -1,0 +1,17 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: Kinema contributors
+# The engine for JavaScript: one ES module (kinema_web.mjs + kinema_web.wasm) that the studio, the
+# node binding tests and the wasm benchmarks all load.
+add_executable(kinema_web curve_bindings.cpp bench_bindings.cpp ${PROJECT_SOURCE_DIR}/tests/tools/curve_sample_hash.cpp)
+target_include_directories(kinema_web PRIVATE ${PROJECT_SOURCE_DIR}/tests/tools)
+target_link_libraries(kinema_web PRIVATE kinema::curve)
+set_target_properties(kinema_web PROPERTIES SUFFIX ".mjs" RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/web)
+target_link_options(kinema_web PRIVATE --bind -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createKinema
+                    -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=web,worker,node -sFILESYSTEM=0)
+
+# The studio imports the module from web/src/generated/ (ignored by git), where Vite finds both files.
+add_custom_command(TARGET kinema_web POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_SOURCE_DIR}/web/src/generated
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_BINARY_DIR}/web/kinema_web.mjs ${CMAKE_BINARY_DIR}/web/kinema_web.wasm
+          ${PROJECT_SOURCE_DIR}/web/src/generated/
+  VERBATIM)

@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: Kinema contributors
+// The embind bindings, in node, on the very .wasm the studio ships.
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import fs from 'node:fs';
+import path from 'node:path';
+import { test } from 'node:test';
+import { fileURLToPath } from 'node:url';
+
+import { loadKinema } from './load-kinema.mjs';
+
+const kinema = await loadKinema();
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+const lecture = [100, 260, 160, 85, 255, 345, 404, 260];
+
+function near(actual, expected, tol, what) {
+  assert.ok(Math.abs(actual - expected) <= tol, `${what}: ${actual} is not within ${tol} of ${expected}`);
+}
+
+test('the lecture Bezier example through the bindings', () => {
+  const p = kinema.bezierPoint(lecture, 0.2);
+  near(p[0], 140.352, 1e-12, 'x');
+  near(p[1], 200.96, 1e-12, 'y');
+  assert.deepEqual(kinema.bezierPoint(lecture, 0), [100, 260]);
+  assert.deepEqual(kinema.bezierPoint(lecture, 1), [404, 260]);
+});
+
+test('the module computes the same bits as the native build', () => {
+  const native = path.join(root, 'build/release/tests/kinema_sample_hash');
+  assert.ok(fs.existsSync(native), `${native} is missing: build the native preset first`);
+  const nativeHash = execFileSync(native, { encoding: 'utf8' }).trim();
+  assert.match(nativeHash, /^[0-9a-f]{16}$/);
+  assert.equal(kinema.sampleHash(), nativeHash);
+});
+
+test('Curve2 samples, basis functions and joints for every type', () => {
+  const zig = [0, 0, 1, 2, 3, 2.5, 4, 0.5, 6, 1, 7, 3, 8, 0];
+  for (const type of ['bezier', 'bezier-spline', 'hermite', 'catmull-rom', 'bspline']) {
+    const c = new kinema.Curve2();
+    try {
+      c.setType(type);
+      c.setPoints(type === 'hermite' ? zig.slice(0, 6) : zig);
+      c.setTangents([1, 0, 1, 1, 1, -1]);
+      c.setContinuity(2);
+      assert.equal(c.build(), '', `${type} builds`);
+      const pts = c.sample(33);
+      assert.equal(pts.length, 66);
+      assert.ok(pts.every(Number.isFinite));
+      const n = c.basisCount();
+      const table = c.basisTable(17);
+      assert.equal(table.length, 17 * n);
+      for (let i = 0; i < 17; i++) {
+        let sum = 0;
+        for (let j = 0; j < n; j++) sum += table[i * n + j];
+        near(sum, 1, 1e-12, `${type}: basis sums to 1 at row ${i}`);
+      }
+      // The curve is the basis-weighted sum of the polygon it reports.
+      const poly = Array.from(c.polygon());
+      const u = (c.domainBegin() + c.domainEnd()) * 0.37;
+      const w = Array.from(c.basis(u));
+      const pt = Array.from(c.pointAndTangent(u));
+      let x = 0, y = 0;
+      w.forEach((wj, j) => { x += wj * poly[2 * j]; y += wj * poly[2 * j + 1]; });
+      near(x, pt[0], 1e-9, `${type}: basis reproduces x`);
+      near(y, pt[1], 1e-9, `${type}: basis reproduces y`);
+      // Constant-speed samples are evenly spaced along the curve (chords this short are within
+      // 1% of their arcs even at the sharpest bend of these curves).
+      const steps = 1000;
+      const even = Array.from(c.sampleArcLength(steps + 1));
+      const len = c.length();
+      for (let i = 1; i <= steps; i++) {
+        const d = Math.hypot(even[2 * i] - even[2 * i - 2], even[2 * i + 1] - even[2 * i - 1]);
+        near(d, len / steps, 0.01 * len / steps, `${type}: arc-length step ${i}`);
+      }
+      const joints = c.joints();
+      assert.equal(joints.length % 7, 0);
+    } finally {
+      c.delete();
+    }
+  }
+});
+
+test('continuity claimed equals continuity measured, through the bindings', () => {
+  const polygon = [0, 0, 1, 2, 2, 2, 3, 0, 5, 1, 5, 3, 6, 4];
+  for (const level of [0, 1, 2]) {
+    const c = new kinema.Curve2();
+    c.setType('bezier-spline');
+    c.setPoints(polygon);
+    c.setContinuity(level);
+    assert.equal(c.build(), '');
+    assert.equal(c.claimedContinuity(), level);
+    const j = c.joints();
+    assert.ok(j.length >= 7);
+    for (let k = 0; k < j.length; k += 7) assert.equal(j[k + 5], level, `joint ${k / 7} at C${level}`);
+    c.delete();
+  }
+});
+
+test('bad input comes back as a message, and the old curve stays', () => {
+  const c = new kinema.Curve2();
+  c.setType('bspline');
+  c.setPoints([0, 0, 1, 1, 2, 0, 3, 1]);
+  assert.equal(c.build(), '');
+  c.setPoints([0, 0, 1, 1]);
+  assert.match(c.build(), /at least 4 control points/);
+  assert.equal(c.basisCount(), 4);
+  c.delete();
+});
