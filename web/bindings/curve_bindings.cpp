@@ -214,9 +214,13 @@ class Curve2 {
   /// curvature gap, achieved continuity (-1 none, 0, 1, 2), G1 (0 or 1).
   emscripten::val joints() {
     joints_.clear();
-    if (built_.spline)
-      for (const auto& j : curve::measure_continuity(*built_.spline))
-        joints_.insert(joints_.end(), {j.u, j.position_gap, j.tangent_gap, j.second_derivative_gap, j.curvature_gap,
+    if (!built_.spline) return view(joints_);
+    // A Catmull-Rom spline is measured over its knots, where it is C1; its joints are reported at
+    // the editor's own parameter, joint i at u = i.
+    const bool by_index = type_ == "catmull-rom";
+    double index = 0.0;
+    for (const auto& j : curve::measure_continuity(*built_.spline))
+        joints_.insert(joints_.end(), {by_index ? ++index : j.u, j.position_gap, j.tangent_gap, j.second_derivative_gap, j.curvature_gap,
                                        static_cast<double>(static_cast<int>(j.achieved)), j.g1 ? 1.0 : 0.0});
     return view(joints_);
   }
