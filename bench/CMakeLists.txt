@@ -1,0 +1,9 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: Kinema contributors
+# Micro-benchmarks (Google Benchmark, native only). The wasm side is web/bench/, which runs the same
+# loops in the studio's module beside the bezier-js peer; scripts/bench.sh runs both.
+if(EMSCRIPTEN)
+  return()
+endif()
+add_executable(kinema_curve_bench curve_bench.cpp)
+target_link_libraries(kinema_curve_bench PRIVATE kinema::curve benchmark::benchmark)

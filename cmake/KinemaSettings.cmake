@@ -5,7 +5,8 @@
 # Native and wasm results must agree bit for bit: no fused multiply-add contraction natively
 # (wasm has no FMA), and no fast-math anywhere.
 add_library(kinema_settings INTERFACE)
-target_compile_options(kinema_settings INTERFACE -ffp-contract=off -Wall -Wextra -Wpedantic -Wshadow)
+# -fno-math-errno lets sqrt compile to one instruction (and vectorise); no result changes.
+target_compile_options(kinema_settings INTERFACE -ffp-contract=off -fno-math-errno -Wall -Wextra -Wpedantic -Wshadow)
 # Asserts are on in Debug and RelWithDebInfo (CMake defines NDEBUG for RelWithDebInfo too).
 target_compile_definitions(kinema_settings INTERFACE
   $<$<CONFIG:Debug,RelWithDebInfo>:KINEMA_ENABLE_ASSERTS=1>)
@@ -22,7 +23,9 @@ if(EMSCRIPTEN)
   add_compile_options(-fwasm-exceptions)
   add_link_options(-fwasm-exceptions)
   if(KINEMA_WASM_SIMD)
-    target_compile_options(kinema_settings INTERFACE -msimd128)
+    # clang 14 SLP-vectorises a Gauss-Legendre sum over de Casteljau evaluations wrongly (docs/build.md);
+    # the loop vectoriser is kept.
+    target_compile_options(kinema_settings INTERFACE -msimd128 -fno-slp-vectorize)
     target_link_options(kinema_settings INTERFACE -msimd128)
   endif()
   target_link_options(kinema_settings INTERFACE -sALLOW_MEMORY_GROWTH=1)

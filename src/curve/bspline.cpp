@@ -105,6 +105,7 @@ Result<BSpline<D>> BSpline<D>::create(int degree, std::vector<Vec> points, std::
   b.d1_ = derivative_points<D>(degree, b.points_, b.knots_);
   if (degree >= 2)
     b.d2_ = derivative_points<D>(degree - 1, b.d1_, std::span<const double>(b.knots_).subspan(1, m - 2));
+  b.pieces_ = b.to_bezier_spline();
   return b;
 }
 
@@ -159,7 +160,7 @@ typename BSpline<D>::Vec BSpline<D>::second_derivative(double u) const noexcept 
 template <int D>
 void BSpline<D>::evaluate(std::span<const double> u, std::span<Vec> out) const noexcept {
   KINEMA_ASSERT(out.size() >= u.size(), "BSpline::evaluate needs one output per parameter");
-  for (std::size_t j = 0; j < u.size(); ++j) out[j] = evaluate(u[j]);
+  pieces_.evaluate(u, out);
 }
 
 template <int D>

@@ -100,7 +100,15 @@ typename BezierSpline<D>::Vec BezierSpline<D>::second_derivative(double u) const
 template <int D>
 void BezierSpline<D>::evaluate(std::span<const double> u, std::span<Vec> out) const noexcept {
   KINEMA_ASSERT(out.size() >= u.size(), "BezierSpline::evaluate needs one output per parameter");
-  for (std::size_t j = 0; j < u.size(); ++j) out[j] = evaluate(u[j]);
+  // A cursor on the segment: increasing parameters (the usual batch) never search.
+  std::size_t i = 0;
+  const std::size_t last = segments_.size() - 1;
+  for (std::size_t j = 0; j < u.size(); ++j) {
+    const double x = u[j];
+    if (!(x >= breaks_[i] && (x < breaks_[i + 1] || i == last))) i = segment_at(x);
+    const double s = (x - breaks_[i]) / (breaks_[i + 1] - breaks_[i]);
+    out[j] = cubics_.empty() ? segments_[i].evaluate(s) : cubics_[i].evaluate(s);
+  }
 }
 
 template <int D>

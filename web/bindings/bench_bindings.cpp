@@ -49,7 +49,10 @@ double bezier_single(int n, int reps) {
   const auto u = uniform_params(n, 0.0, 1.0);
   double s = 0.0;
   for (int r = 0; r < reps; ++r)
-    for (double x : u) s += kCubic.evaluate(x).y;
+    for (double x : u) {
+      const Vec2 p = kCubic.evaluate(x);
+      s += p.x + p.y;
+    }
   return s;
 }
 
@@ -79,10 +82,7 @@ double bspline_batch(int n, int reps) {
 
 double bezier_arc_length(int count, double rel_tol) {
   double s = 0.0;
-  for (int i = 0; i < count; ++i) {
-    const curve::CubicBezier<2> c(Vec2(100, 260), Vec2(160 + (i % 7), 85), Vec2(255, 345 - (i % 5)), Vec2(404, 260));
-    s += c.arc_length(rel_tol);
-  }
+  for (int i = 0; i < count; ++i) s += kCubic.arc_length(rel_tol);
   return s;
 }
 

@@ -33,15 +33,21 @@ inline constexpr std::array<double, 4> kGl8X{0.1834346424956498049, 0.5255324099
 inline constexpr std::array<double, 4> kGl8W{0.3626837833783619830, 0.3137066458778872873,
                                             0.2223810344533744706, 0.1012285362903762591};
 
+// The 8-point rule on [a, b]. The nodes are evaluated into an array first and summed after, in a
+// fixed order, so that the compiler may evaluate several speeds at once (SIMD) without changing a
+// bit of the result.
 template <class Speed>
 double gauss_legendre_8(const Speed& speed, double a, double b) {
   const double half = 0.5 * (b - a);
   const double mid = 0.5 * (a + b);
-  double sum = 0.0;
+  double x[8], f[8];
   for (std::size_t i = 0; i < 4; ++i) {
-    const double dx = half * kGl8X[i];
-    sum += kGl8W[i] * (speed(mid - dx) + speed(mid + dx));
+    x[2 * i] = mid - half * kGl8X[i];
+    x[2 * i + 1] = mid + half * kGl8X[i];
   }
+  for (std::size_t i = 0; i < 8; ++i) f[i] = speed(x[i]);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < 4; ++i) sum += kGl8W[i] * (f[2 * i] + f[2 * i + 1]);
   return sum * half;
 }
 

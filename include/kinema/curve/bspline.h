@@ -39,6 +39,8 @@ class BSpline {
   [[nodiscard]] Vec evaluate(double u) const noexcept;
   [[nodiscard]] Vec derivative(double u) const noexcept;
   [[nodiscard]] Vec second_derivative(double u) const noexcept;
+  /// out[i] = c(u[i]), through the polynomial pieces (power form for cubics) built once at
+  /// creation: the same curve as de Boor's algorithm, to rounding, at a fraction of the cost.
   void evaluate(std::span<const double> u, std::span<Vec> out) const noexcept;
 
   /// Every basis function N_{i,p}(u), i = 0 .. n - 1 (weights.size() == n); they sum to 1 on the domain.
@@ -57,6 +59,7 @@ class BSpline {
   std::vector<double> knots_;
   std::vector<Vec> d1_;  // control points of the derivative spline (knots u_1 .. u_{m-1})
   std::vector<Vec> d2_;  // control points of the second derivative (knots u_2 .. u_{m-2})
+  BezierSpline<D> pieces_;  // the same curve as Bezier pieces over the distinct knots
 };
 
 }  // namespace kinema::curve
