@@ -53,8 +53,13 @@ const peer = {
   bezierSingle: time(() => {
     for (let r = 0; r < 200; r++) for (const t of ts) sink += curve.get(t).x;
   }, 1024 * 200),
+  // getLUT caches its table when asked for the same size again: clear the cache so that every call
+  // computes its 1024 points.
   bezierBatch: time(() => {
-    for (let r = 0; r < 200; r++) sink += curve.getLUT(1023).length;
+    for (let r = 0; r < 200; r++) {
+      curve._lut = [];
+      sink += curve.getLUT(1023).length;
+    }
   }, 1024 * 200),
   arcLength: time(() => {
     for (let r = 0; r < 20000; r++) sink += curve.length();
