@@ -83,7 +83,7 @@ AnyCurve<D> wrap(C curve) {
 std::string argument_of(const std::string& message) {
   if (message.find("knot") != std::string::npos) return "--knots";
   if (message.find("tangent") != std::string::npos) return "--tangents";
-  if (message.find("alpha") != std::string::npos) return "--alpha";
+  if (message.find("alpha must") != std::string::npos) return "--alpha";
   if (message.find("degree must") != std::string::npos || message.find("degree 0") != std::string::npos)
     return "--degree";
   return "--points";

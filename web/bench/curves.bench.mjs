@@ -38,29 +38,30 @@ function time(fn, items) {
 
 let sink = 0;
 const reps = 2000;
+const n = kinema.benchBatchSize;
 const wasm = {
-  bezierBatch: time(() => (sink += kinema.benchBezierBatch(1024, reps)), 1024 * reps),
-  bezierSingle: time(() => (sink += kinema.benchBezierSingle(1024, reps)), 1024 * reps),
-  catmullRomBatch: time(() => (sink += kinema.benchCatmullRomBatch(1024, 500)), 1024 * 500),
-  bsplineBatch: time(() => (sink += kinema.benchBSplineBatch(1024, 500)), 1024 * 500),
+  bezierBatch: time(() => (sink += kinema.benchBezierBatch(reps)), n * reps),
+  bezierSingle: time(() => (sink += kinema.benchBezierOneByOne(reps)), n * reps),
+  catmullRomBatch: time(() => (sink += kinema.benchCatmullRomBatch(500)), n * 500),
+  bsplineBatch: time(() => (sink += kinema.benchBSplineBatch(500)), n * 500),
   arcLength6: time(() => (sink += kinema.benchBezierArcLength(20000, 1e-6)), 20000),
   arcLength9: time(() => (sink += kinema.benchBezierArcLength(20000, 1e-9)), 20000),
 };
 
 const curve = new Bezier(100, 260, 160, 85, 255, 345, 404, 260);
-const ts = Array.from({ length: 1024 }, (_, i) => i / 1023);
+const ts = Array.from({ length: n }, (_, i) => i / (n - 1));
 const peer = {
   bezierSingle: time(() => {
     for (let r = 0; r < 200; r++) for (const t of ts) sink += curve.get(t).x;
-  }, 1024 * 200),
+  }, n * 200),
   // getLUT caches its table when asked for the same size again: clear the cache so that every call
   // computes its 1024 points.
   bezierBatch: time(() => {
     for (let r = 0; r < 200; r++) {
       curve._lut = [];
-      sink += curve.getLUT(1023).length;
+      sink += curve.getLUT(n - 1).length;
     }
-  }, 1024 * 200),
+  }, n * 200),
   arcLength: time(() => {
     for (let r = 0; r < 20000; r++) sink += curve.length();
   }, 20000),
@@ -68,16 +69,11 @@ const peer = {
 
 // Accuracy of each arc length against Kinema's 1e-14 answer (checked in the unit tests against
 // closed forms).
-const c2 = new kinema.Curve2();
-c2.setType('bezier');
-c2.setPoints([100, 260, 160, 85, 255, 345, 404, 260]);
-c2.build();
 const reference = kinema.benchBezierArcLength(1, 1e-14);
 const accuracy = {
   kinema6: Math.abs(kinema.benchBezierArcLength(1, 1e-6) - reference) / reference,
   peer: Math.abs(curve.length() - reference) / reference,
 };
-c2.delete();
 
 let native = {};
 if (nativePath) {

@@ -2,95 +2,59 @@
 // SPDX-FileCopyrightText: Kinema contributors
 // Hot loops for the wasm benchmarks (web/bench/curves.bench.mjs): each runs a fixed amount of work
 // inside wasm and returns a checksum so that nothing is optimised away; JavaScript times the call.
-// The curves and parameters are the ones bench/curve_bench.cpp uses natively.
+// The fixtures are those of the native benchmarks (bench/curve_fixtures.h).
 #include <emscripten/bind.h>
 
 #include <vector>
 
-#include "kinema/curve/bezier.h"
-#include "kinema/curve/bspline.h"
-#include "kinema/curve/catmull_rom.h"
+#include "curve_fixtures.h"
 
 namespace kinema::web {
 namespace {
 
-const curve::CubicBezier<2> kCubic(Vec2(100, 260), Vec2(160, 85), Vec2(255, 345), Vec2(404, 260));
+using bench::kLectureCubic;
 
-std::vector<Vec2> bench_points() {
-  std::vector<Vec2> p;
-  for (int i = 0; i < 16; ++i) p.push_back({i * 10.0, (i % 3) * 7.0 - (i % 5) * 3.0});
-  return p;
-}
-
-std::vector<double> uniform_params(int n, double begin, double end) {
-  std::vector<double> u(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) u[static_cast<std::size_t>(i)] = begin + (end - begin) * i / (n - 1);
-  return u;
-}
-
-double checksum(const std::vector<Vec2>& out) {
+// `reps` batch evaluations of `curve` over its domain.
+template <class Curve>
+double batch(const Curve& curve, int reps) {
+  const auto u = bench::uniform_params(curve.domain());
+  std::vector<Vec2> out(u.size());
   double s = 0.0;
+  for (int r = 0; r < reps; ++r) {
+    curve.evaluate(u, out);
+    s += out[static_cast<std::size_t>(r) % out.size()].x;
+  }
   for (const auto& p : out) s += p.x + p.y;
   return s;
 }
 
-double bezier_batch(int n, int reps) {
-  const auto u = uniform_params(n, 0.0, 1.0);
-  std::vector<Vec2> out(u.size());
-  double s = 0.0;
-  for (int r = 0; r < reps; ++r) {
-    kCubic.evaluate(u, out);
-    s += out[static_cast<std::size_t>(r % n)].x;
-  }
-  return s + checksum(out);
-}
+double bezier_batch(int reps) { return batch(kLectureCubic, reps); }
+double catmull_rom_batch(int reps) { return batch(bench::catmull_rom(), reps); }
+double bspline_batch(int reps) { return batch(bench::uniform_bspline(), reps); }
 
-double bezier_single(int n, int reps) {
-  const auto u = uniform_params(n, 0.0, 1.0);
+double bezier_one_by_one(int reps) {
+  const auto u = bench::uniform_params(kLectureCubic.domain());
   double s = 0.0;
   for (int r = 0; r < reps; ++r)
     for (double x : u) {
-      const Vec2 p = kCubic.evaluate(x);
+      const Vec2 p = kLectureCubic.evaluate(x);
       s += p.x + p.y;
     }
   return s;
 }
 
-double catmull_rom_batch(int n, int reps) {
-  const auto c = *curve::CatmullRomSpline<2>::create(bench_points(), 0.5);
-  const auto u = uniform_params(n, c.domain().begin, c.domain().end);
-  std::vector<Vec2> out(u.size());
-  double s = 0.0;
-  for (int r = 0; r < reps; ++r) {
-    c.evaluate(u, out);
-    s += out[static_cast<std::size_t>(r % n)].x;
-  }
-  return s + checksum(out);
-}
-
-double bspline_batch(int n, int reps) {
-  const auto c = *curve::BSpline<2>::uniform(3, bench_points());
-  const auto u = uniform_params(n, c.domain().begin, c.domain().end);
-  std::vector<Vec2> out(u.size());
-  double s = 0.0;
-  for (int r = 0; r < reps; ++r) {
-    c.evaluate(u, out);
-    s += out[static_cast<std::size_t>(r % n)].x;
-  }
-  return s + checksum(out);
-}
-
 double bezier_arc_length(int count, double rel_tol) {
   double s = 0.0;
-  for (int i = 0; i < count; ++i) s += kCubic.arc_length(rel_tol);
+  for (int i = 0; i < count; ++i) s += kLectureCubic.arc_length(rel_tol);
   return s;
 }
 
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(kinema_bench) {
+  emscripten::constant("benchBatchSize", static_cast<int>(bench::kBatch));
   emscripten::function("benchBezierBatch", &bezier_batch);
-  emscripten::function("benchBezierSingle", &bezier_single);
+  emscripten::function("benchBezierOneByOne", &bezier_one_by_one);
   emscripten::function("benchCatmullRomBatch", &catmull_rom_batch);
   emscripten::function("benchBSplineBatch", &bspline_batch);
   emscripten::function("benchBezierArcLength", &bezier_arc_length);
