@@ -6,10 +6,15 @@
 #include <cmath>
 #include <limits>
 
+#if defined(__wasm_simd128__)
+#include <wasm_simd128.h>
+#endif
+
 #include "curve/bernstein_roots.h"
 #include "curve/validate.h"
 #include "kinema/core/assert.h"
 #include "kinema/curve/arc_length.h"
+#include "kinema/curve/polynomial.h"
 
 namespace kinema::curve {
 
@@ -254,6 +259,7 @@ void CubicBezier<D>::sample_uniform(std::span<Vec> out) const noexcept {
   out[n - 1] = p_[3];
 }
 
+
 template <int D>
 double CubicBezier<D>::arc_length(double rel_tol) const noexcept {
   // |c'(u)|^2 is a quartic in u: with c' = b + 2c u + 3d u^2 (power coefficients b, c, d),
@@ -264,11 +270,67 @@ double CubicBezier<D>::arc_length(double rel_tol) const noexcept {
   const Vec& d = k_[3];
   const double q0 = glm::dot(b, b), q1 = 4.0 * glm::dot(b, c), q2 = 4.0 * glm::dot(c, c) + 6.0 * glm::dot(b, d),
                q3 = 12.0 * glm::dot(c, d), q4 = 9.0 * glm::dot(d, d);
-  const auto speed = [=](double u) {
-    const double s2 = q0 + u * (q1 + u * (q2 + u * (q3 + u * q4)));
-    return std::sqrt(std::max(s2, 0.0));
+  const auto speed = [=](const double* u, double* out, std::size_t n) {
+    std::size_t i = 0;
+#if defined(__wasm_simd128__)
+    // Two nodes per f64x2: the same operations in the same order as the scalar loop below (so the
+    // same bits); clang 14 does not vectorise that loop for wasm.
+    for (; i + 2 <= n; i += 2) {
+      const v128_t t = wasm_v128_load(u + i);
+      v128_t s2 = wasm_f64x2_splat(q4);
+      s2 = wasm_f64x2_add(wasm_f64x2_splat(q3), wasm_f64x2_mul(t, s2));
+      s2 = wasm_f64x2_add(wasm_f64x2_splat(q2), wasm_f64x2_mul(t, s2));
+      s2 = wasm_f64x2_add(wasm_f64x2_splat(q1), wasm_f64x2_mul(t, s2));
+      s2 = wasm_f64x2_add(wasm_f64x2_splat(q0), wasm_f64x2_mul(t, s2));
+      wasm_v128_store(out + i, wasm_f64x2_sqrt(wasm_f64x2_pmax(wasm_f64x2_splat(0.0), s2)));
+    }
+#endif
+    for (; i < n; ++i) {
+      const double t = u[i];
+      const double s2 = q0 + t * (q1 + t * (q2 + t * (q3 + t * q4)));
+      out[i] = std::sqrt(s2 > 0.0 ? s2 : 0.0);
+    }
   };
-  return integrate_speed(speed, 0.0, 1.0, rel_tol);
+  // The speed's sharpest bends are at its minima (near-cusps), where it looks like
+  // sqrt(a + b x^2): almost |x| except within w = sqrt(a / b) of the minimum. A rule that straddles
+  // such a bend is poor, and a coarse rule and its halves can agree by accident while both are
+  // wrong. So the curve is cut at the extrema of the speed (the roots of the derivative of |c'|^2,
+  // a cubic), which leaves pieces of monotone speed, and each piece whose slow end is much slower
+  // than its fast end is graded toward the slow end: panels of widths w, 4w, 16w, ..., on each of
+  // which the speed changes by a bounded factor and the adaptive rule is reliable.
+  // Below 1e-7 the first level of each panel is split regardless too: at 1e-9, one cubic in 20 000
+  // (a gentle minimum, speed 24 down to 6.9) still stopped early by accident without it.
+  const int forced = rel_tol >= 1e-7 ? 1 : 2;
+  std::array<double, 3> roots{};
+  const int count = solve_cubic(q1, 2.0 * q2, 3.0 * q3, 4.0 * q4, roots);
+  double cuts[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
+  int n = 1;
+  for (int i = 0; i < count; ++i)
+    if (roots[static_cast<std::size_t>(i)] > 1e-9 && roots[static_cast<std::size_t>(i)] < 1.0 - 1e-9)
+      cuts[n++] = roots[static_cast<std::size_t>(i)];
+  cuts[n] = 1.0;
+  double total = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double a = cuts[i], b = cuts[i + 1];
+    double ends[2] = {a, b}, sp[2];
+    speed(ends, sp, 2);
+    const bool slow_start = sp[0] <= sp[1];
+    const double slow = slow_start ? sp[0] : sp[1], fast = slow_start ? sp[1] : sp[0];
+    const double h = b - a;
+    // Where a speed rising steadily from `slow` to `fast` over the piece doubles its slow value.
+    const double w = std::max(1e-12 * h, fast > slow ? h * slow / (fast - slow) : h);
+    if (w >= 0.25 * h) {
+      total += integrate_speed(speed, a, b, rel_tol, forced);
+      continue;
+    }
+    double from = 0.0;
+    for (double to = w; from < h; to = std::min(h, 4.0 * to)) {
+      const double x0 = slow_start ? a + from : b - to, x1 = slow_start ? a + to : b - from;
+      total += integrate_speed(speed, x0, x1, rel_tol, forced);
+      from = to;
+    }
+  }
+  return total;
 }
 
 template <int D>

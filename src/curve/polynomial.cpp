@@ -3,6 +3,7 @@
 #include "kinema/curve/polynomial.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -115,31 +116,24 @@ Polynomial Polynomial::derivative() const {
   return Polynomial(std::move(d));
 }
 
-Result<std::vector<double>> Polynomial::real_roots() const {
-  const int n = degree();
-  if (n > 3)
-    return fail("real roots are available up to cubics; this polynomial has degree " + std::to_string(n));
-  std::vector<double> r;
-  if (n <= 0) return r;
-  const double a0 = c_[0];
-  const double a1 = c_.size() > 1 ? c_[1] : 0.0;
-  const double a2 = c_.size() > 2 ? c_[2] : 0.0;
-  if (n == 1) {
-    r.push_back(-a0 / a1);
-  } else if (n == 2) {
+int solve_cubic(double a0, double a1, double a2, double a3, std::span<double, 3> roots) noexcept {
+  double r[3];
+  int n = 0;
+  if (a3 == 0.0 && a2 == 0.0) {
+    if (a1 != 0.0) r[n++] = -a0 / a1;
+  } else if (a3 == 0.0) {
     // The stable form: the root of larger magnitude first, then c / q, with no cancellation.
     const double disc = a1 * a1 - 4.0 * a2 * a0;
     const double scale = std::max(a1 * a1, std::abs(4.0 * a2 * a0));
     if (std::abs(disc) <= 1e-14 * scale) {
-      r.push_back(-a1 / (2.0 * a2));
+      r[n++] = -a1 / (2.0 * a2);
     } else if (disc > 0.0) {
       const double q = -0.5 * (a1 + std::copysign(std::sqrt(disc), a1));
-      r.push_back(q / a2);
-      r.push_back(a0 / q);
+      r[n++] = q / a2;
+      if (q != 0.0) r[n++] = a0 / q;
     }
   } else {
     // x^3 + A x^2 + B x + C = 0, depressed by x = t - A/3 to t^3 + p t + q = 0.
-    const double a3 = c_[3];
     const double A = a2 / a3, B = a1 / a3, C = a0 / a3;
     const double p = B - A * A / 3.0;
     const double q = 2.0 * A * A * A / 27.0 - A * B / 3.0 + C;
@@ -147,36 +141,51 @@ Result<std::vector<double>> Polynomial::real_roots() const {
     const double disc = q * q / 4.0 + p * p * p / 27.0;
     const double scale = std::max(q * q / 4.0, std::abs(p * p * p / 27.0));
     if (scale == 0.0) {
-      r.push_back(shift);  // a triple root
+      r[n++] = shift;  // a triple root
     } else if (std::abs(disc) <= 1e-12 * scale) {
       // A double root and a simple one.
-      r.push_back(3.0 * q / p + shift);
-      r.push_back(-1.5 * q / p + shift);
+      r[n++] = 3.0 * q / p + shift;
+      r[n++] = -1.5 * q / p + shift;
     } else if (disc > 0.0) {
-      const double s = std::sqrt(disc);
-      r.push_back(std::cbrt(-q / 2.0 + s) + std::cbrt(-q / 2.0 - s) + shift);
+      const double sq = std::sqrt(disc);
+      r[n++] = std::cbrt(-q / 2.0 + sq) + std::cbrt(-q / 2.0 - sq) + shift;
     } else {
       // Three real roots: the trigonometric form (no complex arithmetic).
       const double m = 2.0 * std::sqrt(-p / 3.0);
       const double theta = std::acos(std::clamp(3.0 * q / (p * m), -1.0, 1.0)) / 3.0;
-      for (int k = 0; k < 3; ++k) r.push_back(m * std::cos(theta - 2.0 * std::numbers::pi * k / 3.0) + shift);
+      for (int k = 0; k < 3; ++k) r[n++] = m * std::cos(theta - 2.0 * std::numbers::pi * k / 3.0) + shift;
     }
   }
   // Newton polishing on the original coefficients, kept only where it does not make things worse.
-  const Polynomial d = derivative();
-  for (double& x : r) {
+  auto f = [&](double x) { return a0 + x * (a1 + x * (a2 + x * a3)); };
+  auto df = [&](double x) { return a1 + x * (2.0 * a2 + x * 3.0 * a3); };
+  for (int i = 0; i < n; ++i) {
+    double& x = r[i];
     for (int it = 0; it < 3; ++it) {
-      const double f = evaluate(x), df = d.evaluate(x);
-      if (df == 0.0) break;
-      const double next = x - f / df;
-      if (!(std::abs(evaluate(next)) < std::abs(f))) break;
+      const double fx = f(x), d = df(x);
+      if (d == 0.0) break;
+      const double next = x - fx / d;
+      if (!(std::abs(f(next)) < std::abs(fx))) break;
       x = next;
     }
   }
-  std::sort(r.begin(), r.end());
-  r.erase(std::unique(r.begin(), r.end(), [](double x, double y) { return std::abs(x - y) <= 1e-9 * std::max(1.0, std::abs(x)); }),
-          r.end());
-  return r;
+  std::sort(r, r + n);
+  int distinct = 0;
+  for (int i = 0; i < n; ++i)
+    if (distinct == 0 || std::abs(r[i] - roots[static_cast<std::size_t>(distinct) - 1]) > 1e-9 * std::max(1.0, std::abs(r[i])))
+      roots[static_cast<std::size_t>(distinct++)] = r[i];
+  return distinct;
+}
+
+Result<std::vector<double>> Polynomial::real_roots() const {
+  const int n = degree();
+  if (n > 3)
+    return fail("real roots are available up to cubics; this polynomial has degree " + std::to_string(n));
+  if (n <= 0) return std::vector<double>{};
+  auto c = [&](std::size_t i) { return i < c_.size() ? c_[i] : 0.0; };
+  std::array<double, 3> roots{};
+  const int count = solve_cubic(c(0), c(1), c(2), c(3), roots);
+  return std::vector<double>(roots.begin(), roots.begin() + count);
 }
 
 }  // namespace kinema::curve

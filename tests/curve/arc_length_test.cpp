@@ -9,6 +9,7 @@
 
 #include "curve/test_curves.h"
 #include "kinema/curve/bezier.h"
+#include "kinema/core/random.h"
 #include "kinema/curve/catmull_rom.h"
 
 namespace kinema::curve {
@@ -57,6 +58,31 @@ TEST(ArcLengthTable, EqualStepsInLengthAreEqualStepsAlongTheCurve) {
   for (double c : chords) EXPECT_NEAR(c, step, 1e-3 * step);
   EXPECT_EQ(table.parameter_at_fraction(0.0), 0.0);
   EXPECT_EQ(table.parameter_at_fraction(1.0), 1.0);
+}
+
+// Random cubics, some with near-cusps, against a reference summed over 64 panels at 1e-14. The
+// cubic of the second test made an earlier integrator stop 3e-6 off at a requested 1e-9: its speed
+// dips from about 60 to 1.3, and the whole-interval and half-interval rules agreed by accident.
+TEST(ArcLength, MeetsTheRequestedToleranceOnRandomCubics) {
+  Pcg32 rng(99, 1);
+  for (int trial = 0; trial < 2000; ++trial) {
+    std::vector<Vec2> p;
+    for (int i = 0; i < 4; ++i) p.push_back({rng.uniform(-10, 10), rng.uniform(-10, 10)});
+    const CubicBezier<2> c(p[0], p[1], p[2], p[3]);
+    double reference = 0.0;
+    for (int k = 0; k < 64; ++k) reference += arc_length(c, k / 64.0, (k + 1) / 64.0, 1e-14);
+    ASSERT_NEAR(c.arc_length(1e-6), reference, 1e-6 * reference) << "trial " << trial;
+    ASSERT_NEAR(c.arc_length(1e-9), reference, 1e-9 * reference) << "trial " << trial;
+    ASSERT_NEAR(arc_length(c, 1e-6), reference, 1e-6 * reference) << "trial " << trial;
+  }
+}
+
+TEST(ArcLength, CubicWithASharpBendInItsSpeed) {
+  // The length by a 2e7-segment polyline in long double: 22.0605735183382.
+  const CubicBezier<2> c(Vec2(1.0535719083730921, -3.7272076597097659), Vec2(-2.6876778327415103, 2.6903333146467432),
+                         Vec2(9.942724873968551, 7.0114837037389428), Vec2(-9.7907003361071716, -8.5534919163767249));
+  EXPECT_NEAR(c.arc_length(1e-9), 22.0605735183382, 1e-9 * 22.06);
+  EXPECT_NEAR(arc_length(c, 1e-9), 22.0605735183382, 1e-9 * 22.06);
 }
 
 TEST(ArcLength, SplineLengthIsTheSumOfItsSegments) {

@@ -175,6 +175,18 @@ TEST(BezierCurve, ArcLengthOfAParabolaMatchesTheClosedForm) {
   EXPECT_NEAR(c->arc_length(0.0, 0.5) + c->arc_length(0.5, 1.0), exact, 1e-12 * exact);
 }
 
+TEST(CubicBezier, FastArcLengthAgreesWithTheGeneralIntegrator) {
+  Pcg32 rng(15, 1);
+  for (int trial = 0; trial < 50; ++trial) {
+    const auto p = random_points(rng, 4);
+    const CubicBezier<2> fast(p[0], p[1], p[2], p[3]);
+    const auto general = BezierCurve<2>::create(p);
+    const double reference = general->arc_length(1e-13);
+    EXPECT_NEAR(fast.arc_length(), reference, 1e-10 * reference);
+    EXPECT_NEAR(fast.arc_length(1e-6), reference, 1e-6 * reference);
+  }
+}
+
 TEST(CubicBezier, BatchAndUniformSamplingEqualSingleEvaluation) {
   const auto p = lecture_bezier_points();
   const CubicBezier<2> c(p[0], p[1], p[2], p[3]);

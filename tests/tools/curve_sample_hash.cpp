@@ -46,6 +46,8 @@ std::uint64_t curve_sample_hash() {
     f.mix(nat->evaluate(nat->domain().at_fraction(t)));
   }
   f.mix(bez->arc_length());
+  f.mix(cubic.arc_length());      // the quartic-speed path (f64x2 in wasm)
+  f.mix(cubic.arc_length(1e-6));
   f.mix(arc_length(*cr));
   const ArcLengthTable<CatmullRomSpline<3>> table(*cr);
   for (int i = 0; i <= 100; ++i) f.mix(table.parameter_at_fraction(i / 100.0));

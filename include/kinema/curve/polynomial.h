@@ -42,4 +42,9 @@ class Polynomial {
   std::vector<double> c_;
 };
 
+/// Real roots of a0 + a1 x + a2 x^2 + a3 x^3 (leading coefficients may be zero), ascending and
+/// distinct, written to roots; returns how many. Allocates nothing (for hot paths such as arc
+/// length); Polynomial::real_roots() uses it.
+int solve_cubic(double a0, double a1, double a2, double a3, std::span<double, 3> roots) noexcept;
+
 }  // namespace kinema::curve
