@@ -3,6 +3,7 @@
 #include "curve_command.h"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <iostream>
 
@@ -153,6 +154,10 @@ int evaluate_and_print(const CurveOptions& o, const AnyCurve<D>& c, const std::v
       return 2;
     }
     table = std::make_unique<curve::ArcLengthTable<AnyCurve<D>>>(c, 256);
+    if (!std::isfinite(table->length())) {
+      std::cerr << "kinema curve: --points: the curve's length overflows (coordinates too large to measure)\n";
+      return 2;
+    }
   }
   for (std::size_t i = 0; i < at.size(); ++i) {
     const double u = at[i];

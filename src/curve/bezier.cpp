@@ -301,6 +301,8 @@ double CubicBezier<D>::arc_length(double rel_tol) const noexcept {
   // Below 1e-7 the first level of each panel is split regardless too: at 1e-9, one cubic in 20 000
   // (a gentle minimum, speed 24 down to 6.9) still stopped early by accident without it.
   const int forced = rel_tol >= 1e-7 ? 1 : 2;
+  // Coordinates so large that |c'|^2 overflows: the general path reports the infinite length.
+  if (!std::isfinite(q0 + q1 + q2 + q3 + q4)) return curve::arc_length(*this, 0.0, 1.0, rel_tol);
   std::array<double, 3> roots{};
   const int count = solve_cubic(q1, 2.0 * q2, 3.0 * q3, 4.0 * q4, roots);
   double cuts[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
@@ -309,6 +311,16 @@ double CubicBezier<D>::arc_length(double rel_tol) const noexcept {
     if (roots[static_cast<std::size_t>(i)] > 1e-9 && roots[static_cast<std::size_t>(i)] < 1.0 - 1e-9)
       cuts[n++] = roots[static_cast<std::size_t>(i)];
   cuts[n] = 1.0;
+  // One error budget for the whole curve, shared by the panels in proportion to their width, and
+  // at least a thousandth of it for the narrow graded panels (there are at most about 40): a
+  // panel's own relative tolerance would be unreachable beside a cusp, where the speed computed
+  // from the expanded quartic is rounding noise of about sqrt(eps |c'|^2).
+  double estimate = 0.0;
+  for (int i = 0; i < n; ++i) estimate += detail::gauss_legendre_8(speed, cuts[i], cuts[i + 1]);
+  const double budget = 0.3 * rel_tol * estimate;
+  const auto panel = [&](double x0, double x1) {
+    return integrate_speed_to(speed, x0, x1, budget * std::max(x1 - x0, 1e-3), forced);
+  };
   double total = 0.0;
   for (int i = 0; i < n; ++i) {
     const double a = cuts[i], b = cuts[i + 1];
@@ -320,13 +332,12 @@ double CubicBezier<D>::arc_length(double rel_tol) const noexcept {
     // Where a speed rising steadily from `slow` to `fast` over the piece doubles its slow value.
     const double w = std::max(1e-12 * h, fast > slow ? h * slow / (fast - slow) : h);
     if (w >= 0.25 * h) {
-      total += integrate_speed(speed, a, b, rel_tol, forced);
+      total += panel(a, b);
       continue;
     }
     double from = 0.0;
     for (double to = w; from < h; to = std::min(h, 4.0 * to)) {
-      const double x0 = slow_start ? a + from : b - to, x1 = slow_start ? a + to : b - from;
-      total += integrate_speed(speed, x0, x1, rel_tol, forced);
+      total += slow_start ? panel(a + from, a + to) : panel(b - to, b - from);
       from = to;
     }
   }

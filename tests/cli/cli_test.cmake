@@ -56,5 +56,6 @@ expect(RC 2 ERR "--alpha" ARGS curve catmull-rom --points "0,0 1,1 2,2" --alpha 
 expect(RC 2 ERR "--points: point 1 .*3 coordinates but point 0 has 2" ARGS curve bezier --points "0,0 1,1,1" --at 0.5)
 expect(RC 2 ERR "nan.*not a finite number" ARGS curve bezier --points "0,0 nan,1" --at 0.5)
 expect(RC 2 ERR "--at" ARGS curve bezier --points "0,0 1,1")
+expect(RC 2 ERR "--points: the curve's length overflows" ARGS curve bezier --points "0,0 1e300,-1e300 -1e300,1e300 1,1" --at 0.5 --arc-length)
 expect(RC 2 ERR "foo" ARGS curve foo --at 1)
 expect(RC 2 ARGS)

@@ -85,6 +85,27 @@ TEST(ArcLength, CubicWithASharpBendInItsSpeed) {
   EXPECT_NEAR(arc_length(c, 1e-9), 22.0605735183382, 1e-9 * 22.06);
 }
 
+TEST(ArcLength, CubicWithACusp) {
+  // (0,0) (1,1) (0,1) (1,0) has a cusp at u = 0.5 (its speed vanishes there); a 4e6-segment polyline
+  // gives 1.82842712475, which is 2 sqrt 2 - 1 to the digits shown.
+  const CubicBezier<2> c(Vec2(0, 0), Vec2(1, 1), Vec2(0, 1), Vec2(1, 0));
+  const double expected = 2.0 * std::sqrt(2.0) - 1.0;
+  EXPECT_NEAR(glm::length(c.derivative(0.5)), 0.0, 1e-15);
+  EXPECT_NEAR(c.arc_length(1e-6), expected, 1e-6 * expected);
+  EXPECT_NEAR(c.arc_length(1e-9), expected, 1e-9 * expected);
+  EXPECT_NEAR(arc_length(c, 1e-9), expected, 1e-9 * expected);
+}
+
+TEST(ArcLength, OfACurveWhoseSpeedOverflowsIsInfiniteAtOnce) {
+  // Finite control points whose speed squared overflows: the length is not finite, and the
+  // integrator says so without splitting every panel to its depth limit.
+  const auto c = BezierCurve<2>::create({{0, 0}, {1e300, -1e300}, {-1e300, 1e300}, {1, 1}});
+  ASSERT_TRUE(c);
+  EXPECT_FALSE(std::isfinite(c->arc_length()));
+  const CubicBezier<2> fast(Vec2(0, 0), Vec2(1e300, -1e300), Vec2(-1e300, 1e300), Vec2(1, 1));
+  EXPECT_FALSE(std::isfinite(fast.arc_length()));
+}
+
 TEST(ArcLength, SplineLengthIsTheSumOfItsSegments) {
   const auto c = CatmullRomSpline<2>::create(testing::zigzag(), 0.5);
   double sum = 0.0;

@@ -72,16 +72,26 @@ double adaptive_length(const Speed& speed, double a, double b, double whole, dou
   const double left = gauss_legendre_8(speed, a, mid);
   const double right = gauss_legendre_8(speed, mid, b);
   const double halves = left + right;
+  // Not finite (a speed that overflowed): no split can help, and splitting every panel 24 times
+  // would take minutes.
+  if (!std::isfinite(halves)) return halves;
   if (depth <= 0 || (forced <= 0 && std::abs(halves - whole) <= abs_tol)) return halves;
   return adaptive_length(speed, a, mid, left, 0.5 * abs_tol, depth - 1, forced - 1) +
          adaptive_length(speed, mid, b, right, 0.5 * abs_tol, depth - 1, forced - 1);
 }
 }  // namespace detail
 
-/// The integral of speed(u) over [a, b] to relative accuracy rel_tol. `speed` is either
+/// The integral of speed(u) over [a, b] to an absolute accuracy abs_tol. `speed` is either
 /// double(double) or, to evaluate many nodes at once, void(const double* u, double* out, size_t n).
-/// The interval is split at least `forced_levels` times before the error test may stop it (two
-/// levels, four panels of 8 nodes, by default).
+/// The interval is split at least `forced_levels` times before the error test may stop it.
+template <class Speed>
+double integrate_speed_to(const Speed& speed, double a, double b, double abs_tol, int forced_levels = 2) {
+  if (!(b > a)) return 0.0;
+  const double whole = detail::gauss_legendre_8(speed, a, b);
+  return detail::adaptive_length(speed, a, b, whole, std::max(abs_tol, 1e-300), 24, forced_levels - 1);
+}
+
+/// The integral of speed(u) over [a, b] to relative accuracy rel_tol (two forced levels by default).
 template <class Speed>
 double integrate_speed(const Speed& speed, double a, double b, double rel_tol = 1e-9, int forced_levels = 2) {
   if (!(b > a)) return 0.0;
