@@ -304,7 +304,7 @@ double CubicBezier<D>::arc_length(double rel_tol) const noexcept {
   // Coordinates so large that |c'|^2 overflows: the general path reports the infinite length.
   if (!std::isfinite(q0 + q1 + q2 + q3 + q4)) return curve::arc_length(*this, 0.0, 1.0, rel_tol);
   std::array<double, 3> roots{};
-  const int count = solve_cubic(q1, 2.0 * q2, 3.0 * q3, 4.0 * q4, roots);
+  const int count = solve_cubic(q1, 2.0 * q2, 3.0 * q3, 4.0 * q4, roots, false);  // cuts need no polish
   double cuts[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
   int n = 1;
   for (int i = 0; i < count; ++i)
@@ -315,8 +315,8 @@ double CubicBezier<D>::arc_length(double rel_tol) const noexcept {
   // at least a thousandth of it for the narrow graded panels (there are at most about 40): a
   // panel's own relative tolerance would be unreachable beside a cusp, where the speed computed
   // from the expanded quartic is rounding noise of about sqrt(eps |c'|^2).
-  double estimate = 0.0;
-  for (int i = 0; i < n; ++i) estimate += detail::gauss_legendre_8(speed, cuts[i], cuts[i + 1]);
+  double whole[4] = {0.0, 0.0, 0.0, 0.0}, estimate = 0.0;
+  for (int i = 0; i < n; ++i) estimate += whole[i] = detail::gauss_legendre_8(speed, cuts[i], cuts[i + 1]);
   const double budget = 0.3 * rel_tol * estimate;
   const auto panel = [&](double x0, double x1) {
     return integrate_speed_to(speed, x0, x1, budget * std::max(x1 - x0, 1e-3), forced);
@@ -332,7 +332,8 @@ double CubicBezier<D>::arc_length(double rel_tol) const noexcept {
     // Where a speed rising steadily from `slow` to `fast` over the piece doubles its slow value.
     const double w = std::max(1e-12 * h, fast > slow ? h * slow / (fast - slow) : h);
     if (w >= 0.25 * h) {
-      total += panel(a, b);
+      // An ungraded piece starts from the rule already computed for the estimate.
+      total += detail::adaptive_length(speed, a, b, whole[i], std::max(budget * h, 1e-300), 24, forced - 1);
       continue;
     }
     double from = 0.0;

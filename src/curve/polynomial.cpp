@@ -116,7 +116,7 @@ Polynomial Polynomial::derivative() const {
   return Polynomial(std::move(d));
 }
 
-int solve_cubic(double a0, double a1, double a2, double a3, std::span<double, 3> roots) noexcept {
+int solve_cubic(double a0, double a1, double a2, double a3, std::span<double, 3> roots, bool polish) noexcept {
   double r[3];
   int n = 0;
   if (a3 == 0.0 && a2 == 0.0) {
@@ -159,7 +159,7 @@ int solve_cubic(double a0, double a1, double a2, double a3, std::span<double, 3>
   // Newton polishing on the original coefficients, kept only where it does not make things worse.
   auto f = [&](double x) { return a0 + x * (a1 + x * (a2 + x * a3)); };
   auto df = [&](double x) { return a1 + x * (2.0 * a2 + x * 3.0 * a3); };
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; polish && i < n; ++i) {
     double& x = r[i];
     for (int it = 0; it < 3; ++it) {
       const double fx = f(x), d = df(x);

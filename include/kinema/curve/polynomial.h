@@ -43,8 +43,9 @@ class Polynomial {
 };
 
 /// Real roots of a0 + a1 x + a2 x^2 + a3 x^3 (leading coefficients may be zero), ascending and
-/// distinct, written to roots; returns how many. Allocates nothing (for hot paths such as arc
-/// length); Polynomial::real_roots() uses it.
-int solve_cubic(double a0, double a1, double a2, double a3, std::span<double, 3> roots) noexcept;
+/// distinct, written to roots; returns how many. The closed forms are polished by up to three
+/// Newton steps each unless `polish` is false (about twice as fast; the closed forms alone are good
+/// to about 1e-12 relative except near multiple roots). Allocates nothing.
+int solve_cubic(double a0, double a1, double a2, double a3, std::span<double, 3> roots, bool polish = true) noexcept;
 
 }  // namespace kinema::curve
