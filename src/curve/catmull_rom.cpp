@@ -96,10 +96,20 @@ typename CatmullRomSpline<D>::Vec CatmullRomSpline<D>::second_derivative(double 
 template <int D>
 void CatmullRomSpline<D>::evaluate(std::span<const double> u, std::span<Vec> out) const noexcept {
   KINEMA_ASSERT(out.size() >= u.size(), "CatmullRomSpline::evaluate needs one output per parameter");
+  // A cursor on the segment, as in BezierSpline: increasing parameters skip the floor() (a libm
+  // call on baseline x86-64) and the clamp.
+  const double last = static_cast<double>(segments_.size() - 1);
+  double lo = 0.0;
+  const CubicBezier<D>* c = &segments_[0];
   for (std::size_t j = 0; j < u.size(); ++j) {
-    double s = 0.0;
-    const std::size_t i = locate(u[j], s);
-    out[j] = segments_[i].evaluate(s);
+    const double x = u[j];
+    if (!(x >= lo && (x < lo + 1.0 || lo == last))) {
+      double s = 0.0;
+      const std::size_t i = locate(x, s);
+      lo = static_cast<double>(i);
+      c = &segments_[i];
+    }
+    out[j] = c->evaluate(x - lo);
   }
 }
 

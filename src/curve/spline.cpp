@@ -101,13 +101,29 @@ template <int D>
 void BezierSpline<D>::evaluate(std::span<const double> u, std::span<Vec> out) const noexcept {
   KINEMA_ASSERT(out.size() >= u.size(), "BezierSpline::evaluate needs one output per parameter");
   // A cursor on the segment: increasing parameters (the usual batch) never search.
-  std::size_t i = 0;
   const std::size_t last = segments_.size() - 1;
+  if (cubics_.empty()) {
+    std::size_t i = 0;
+    for (std::size_t j = 0; j < u.size(); ++j) {
+      const double x = u[j];
+      if (!(x >= breaks_[i] && (x < breaks_[i + 1] || i == last))) i = segment_at(x);
+      out[j] = segments_[i].evaluate((x - breaks_[i]) / (breaks_[i + 1] - breaks_[i]));
+    }
+    return;
+  }
+  std::size_t i = 0;
+  double lo = breaks_[0], hi = breaks_[1], width = hi - lo;
+  const CubicBezier<D>* c = &cubics_[0];
   for (std::size_t j = 0; j < u.size(); ++j) {
     const double x = u[j];
-    if (!(x >= breaks_[i] && (x < breaks_[i + 1] || i == last))) i = segment_at(x);
-    const double s = (x - breaks_[i]) / (breaks_[i + 1] - breaks_[i]);
-    out[j] = cubics_.empty() ? segments_[i].evaluate(s) : cubics_[i].evaluate(s);
+    if (!(x >= lo && (x < hi || i == last))) {
+      i = segment_at(x);
+      lo = breaks_[i];
+      hi = breaks_[i + 1];
+      width = hi - lo;
+      c = &cubics_[i];
+    }
+    out[j] = c->evaluate((x - lo) / width);
   }
 }
 
