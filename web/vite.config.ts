@@ -3,6 +3,14 @@
 import { resolve } from 'node:path';
 import { defineConfig } from 'vite';
 
+// Cross-origin isolation: performance.now() then ticks in microseconds rather than 100 us steps,
+// so the engine's time per frame can be read; it also allows wasm threads later. Every resource of
+// the studio is same-origin, so nothing is blocked.
+const isolation = {
+  'Cross-Origin-Opener-Policy': 'same-origin',
+  'Cross-Origin-Embedder-Policy': 'require-corp',
+};
+
 // Every studio page is an HTML entry; the home page lists them (src/pages.ts).
 export default defineConfig({
   base: './',
@@ -17,6 +25,6 @@ export default defineConfig({
       },
     },
   },
-  server: { host: '127.0.0.1', port: 8080, strictPort: true },
-  preview: { host: '127.0.0.1', port: 8080, strictPort: true },
+  server: { host: '127.0.0.1', port: 8080, strictPort: true, headers: isolation },
+  preview: { host: '127.0.0.1', port: 8080, strictPort: true, headers: isolation },
 });

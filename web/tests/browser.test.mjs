@@ -81,6 +81,8 @@ async function open(url) {
 test('the home page lists every studio page and shows frame and engine time', async () => {
   const { page, problems } = await open('index.html');
   const links = await page.$$eval('#pages a', (as) => as.map((a) => a.getAttribute('href')));
+  // Served cross-origin isolated, so that the engine time per frame has microsecond resolution.
+  assert.equal(await page.evaluate(() => window.crossOriginIsolated), true);
   assert.ok(links.includes('curves.html'), `the home page lists ${links}`);
   await page.waitForFunction(() => /frame [0-9.]+ ms .* engine [0-9.]+ ms/.test(document.getElementById('hud')?.textContent ?? ''), null, { timeout: 20000 });
   await page.screenshot({ path: path.join(shots, 'home.png') });
