@@ -7,8 +7,8 @@
 #include <string>
 
 #include "curve/validate.h"
-#include "kinema/core/format.h"
 #include "kinema/core/assert.h"
+#include "kinema/core/format.h"
 #include "kinema/curve/convert.h"
 
 namespace kinema::curve {

@@ -100,31 +100,25 @@ typename BezierSpline<D>::Vec BezierSpline<D>::second_derivative(double u) const
 template <int D>
 void BezierSpline<D>::evaluate(std::span<const double> u, std::span<Vec> out) const noexcept {
   KINEMA_ASSERT(out.size() >= u.size(), "BezierSpline::evaluate needs one output per parameter");
-  // A cursor on the segment: increasing parameters (the usual batch) never search.
+  // A cursor on the segment: increasing parameters (the usual batch) never search. One loop for
+  // both forms of the pieces (power form for cubics, de Casteljau otherwise).
   const std::size_t last = segments_.size() - 1;
-  if (cubics_.empty()) {
+  const auto run = [&](const auto& pieces) {
     std::size_t i = 0;
+    double lo = breaks_[0], hi = breaks_[1], width = hi - lo;
     for (std::size_t j = 0; j < u.size(); ++j) {
       const double x = u[j];
-      if (!(x >= breaks_[i] && (x < breaks_[i + 1] || i == last))) i = segment_at(x);
-      out[j] = segments_[i].evaluate((x - breaks_[i]) / (breaks_[i + 1] - breaks_[i]));
+      if (!(x >= lo && (x < hi || i == last))) {
+        i = segment_at(x);
+        lo = breaks_[i];
+        hi = breaks_[i + 1];
+        width = hi - lo;
+      }
+      out[j] = pieces[i].evaluate((x - lo) / width);
     }
-    return;
-  }
-  std::size_t i = 0;
-  double lo = breaks_[0], hi = breaks_[1], width = hi - lo;
-  const CubicBezier<D>* c = &cubics_[0];
-  for (std::size_t j = 0; j < u.size(); ++j) {
-    const double x = u[j];
-    if (!(x >= lo && (x < hi || i == last))) {
-      i = segment_at(x);
-      lo = breaks_[i];
-      hi = breaks_[i + 1];
-      width = hi - lo;
-      c = &cubics_[i];
-    }
-    out[j] = c->evaluate((x - lo) / width);
-  }
+  };
+  if (cubics_.empty()) run(segments_);
+  else run(cubics_);
 }
 
 template <int D>
