@@ -2,3 +2,4 @@
 # SPDX-FileCopyrightText: Kinema contributors
 add_subdirectory(core)
 add_subdirectory(curve)
+add_subdirectory(anim)

@@ -40,3 +40,8 @@ elseif(KINEMA_WASM_BUILD_DIR)
                    -DWASM=${KINEMA_WASM_BUILD_DIR}/tests/kinema_sample_hash.cjs
                    -P ${PROJECT_SOURCE_DIR}/tests/tools/compare_hashes.cmake)
 endif()
+
+kinema_add_test_suite(kinema_anim_tests
+  SOURCES anim/color_rotation_test.cpp anim/easing_test.cpp anim/path_motion_test.cpp anim/playback_test.cpp
+          anim/track_test.cpp
+  DEPENDS kinema::anim)

@@ -4,7 +4,8 @@
 // Linear interpolation between keys, exactly as the lecture writes it: between (t1, P1) and
 // (t2, P2) the value at time t is
 //   P = P1 (t2 - t) / (t2 - t1) + P2 (t - t1) / (t2 - t1).
-// Example: (0, (2, 4)) and (1, (3, 0)) give (2.6, 2.4) at t = 0.6.
+// Example: (0, (2, 4)) and (1, (3, 0)) give (2.6, 1.6) at t = 0.6 (the lecture prints 2.4 for y, an
+// arithmetic slip: see docs/curves.md).
 #include <span>
 #include <vector>
 
