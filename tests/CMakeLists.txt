@@ -42,6 +42,9 @@ elseif(KINEMA_WASM_BUILD_DIR)
 endif()
 
 kinema_add_test_suite(kinema_anim_tests
-  SOURCES anim/color_rotation_test.cpp anim/easing_test.cpp anim/path_motion_test.cpp anim/playback_test.cpp
-          anim/track_test.cpp
+  SOURCES anim/clip_json_test.cpp anim/color_rotation_test.cpp anim/easing_test.cpp anim/gltf_test.cpp
+          anim/path_motion_test.cpp anim/playback_test.cpp anim/track_test.cpp
   DEPENDS kinema::anim)
+# The glTF reference samples live in ../shared/data beside the checkout (never copied in).
+set(KINEMA_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "The shared test data (glTF, BVH)")
+target_compile_definitions(kinema_anim_tests PRIVATE KINEMA_SHARED_DATA_DIR="${KINEMA_SHARED_DATA_DIR}")

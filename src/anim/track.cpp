@@ -358,7 +358,7 @@ Result<Track> Track::build(const RawTrack& raw) {
         if (time_is_linear) {
           track.kind_[s] = Kind::Cubic;
         } else {
-          track.kind_[s] = Kind::BezierTime;
+          track.kind_[s] = Kind::Curved;
           if (track.time_control_.empty()) track.time_control_.assign(segments * 2 * C, 0.0F);
           std::copy(tc.begin(), tc.end(), track.time_control_.begin() + static_cast<std::ptrdiff_t>(s * 2 * C));
         }
@@ -377,7 +377,7 @@ Result<Track> Track::build(const RawTrack& raw) {
     switch (track.kind_[s]) {
       case Kind::Linear: return (p[3] - p[0]) * inv;
       case Kind::Cubic: return at_end ? 3.0 * (p[3] - p[2]) * inv : 3.0 * (p[1] - p[0]) * inv;
-      case Kind::BezierTime: {
+      case Kind::Curved: {
         const float* tc = &track.time_control_[s * 2 * C + 2 * c];
         const double dx = at_end ? 1.0 - tc[1] : tc[0];
         const double dy = at_end ? p[3] - p[2] : p[1] - p[0];
@@ -397,6 +397,11 @@ Result<Track> Track::build(const RawTrack& raw) {
     }
   }
   return track;
+}
+
+std::array<float, 4> Track::segment_controls(std::size_t s, int c) const noexcept {
+  const float* p = &control_[s * 4 * components_ + 4 * static_cast<std::size_t>(c)];
+  return {p[0], p[1], p[2], p[3]};
 }
 
 std::pair<Handle, Handle> Track::handles(std::size_t k, int c) const noexcept {
@@ -431,7 +436,7 @@ void Track::evaluate(std::uint32_t s, double t, float* out) const noexcept {
       for (int c = 0; c < C; ++c) out[c] = b0 * p[4 * c] + b1 * p[4 * c + 1] + b2 * p[4 * c + 2] + b3 * p[4 * c + 3];
       return;
     }
-    case Kind::BezierTime: {
+    case Kind::Curved: {
       const float* tc = &time_control_[static_cast<std::size_t>(s) * 2 * C];
       for (int c = 0; c < C; ++c) {
         const double w = solve_monotonic_bezier(tc[2 * c], tc[2 * c + 1], ud);

@@ -8,6 +8,7 @@
 //
 // Runtime values are float32, as in glTF and ozz-animation: 7 significant digits, half the memory and
 // bandwidth of doubles. Times are seconds.
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -144,10 +145,20 @@ class Track {
   /// pairs {left, right}; for the studio's graph editor.
   [[nodiscard]] std::pair<Handle, Handle> handles(std::size_t k, int c) const noexcept;
 
+  /// The shape of a compiled segment, for exporters: Constant (a step or zero length), Linear
+  /// (a straight line), Cubic (a cubic in the segment's normalised time), Curved (a Bezier F-curve
+  /// whose time must be solved) or Slerp (a rotation's great arc).
+  enum class Kind : std::uint8_t { Constant, Linear, Cubic, Curved, Slerp };
+  [[nodiscard]] std::size_t segment_count() const noexcept { return kind_.size(); }
+  [[nodiscard]] Kind segment_kind(std::size_t s) const noexcept { return kind_[s]; }
+  [[nodiscard]] Ease segment_easing(std::size_t s) const noexcept { return ease_[s]; }
+  /// The four Bernstein values of component c of segment s over its normalised time (Linear: the
+  /// ends at [0] and [3]; Constant: [0]), in the interpolation space.
+  [[nodiscard]] std::array<float, 4> segment_controls(std::size_t s, int c) const noexcept;
+
   Track() = default;
 
  private:
-  enum class Kind : std::uint8_t { Constant, Linear, Cubic, BezierTime, Slerp };
 
   void evaluate(std::uint32_t segment, double t, float* out) const noexcept;
   void finish(float* out) const noexcept;

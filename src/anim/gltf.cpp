@@ -1,0 +1,623 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: Kinema contributors
+#include "kinema/anim/gltf.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <set>
+#include <sstream>
+
+#include <glm/gtx/matrix_decompose.hpp>
+#include "anim/tinygltf_config.h"
+
+#include "kinema/anim/clip_json.h"
+#include "kinema/core/format.h"
+
+namespace kinema::anim {
+namespace {
+
+using tinygltf::Model;
+
+int component_size(int type) {
+  switch (type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return 4;
+    default: return 0;
+  }
+}
+
+int type_components(int type) {
+  switch (type) {
+    case TINYGLTF_TYPE_SCALAR: return 1;
+    case TINYGLTF_TYPE_VEC2: return 2;
+    case TINYGLTF_TYPE_VEC3: return 3;
+    case TINYGLTF_TYPE_VEC4: return 4;
+    default: return 0;
+  }
+}
+
+const char* type_name(int type) {
+  switch (type) {
+    case TINYGLTF_TYPE_SCALAR: return "SCALAR";
+    case TINYGLTF_TYPE_VEC2: return "VEC2";
+    case TINYGLTF_TYPE_VEC3: return "VEC3";
+    case TINYGLTF_TYPE_VEC4: return "VEC4";
+    default: return "a matrix type";
+  }
+}
+
+// Reads an accessor as doubles, checking every index and byte range against the file; normalised
+// integers are decoded as glTF 2.0 section 3.11 says (signed: max(c / (2^(n-1) - 1), -1)).
+Result<std::vector<double>> read_accessor(const Model& m, int index, int want_type, bool allow_normalized) {
+  const std::string where = "accessor " + std::to_string(index);
+  if (index < 0 || index >= static_cast<int>(m.accessors.size())) {
+    return fail(where + ": no such accessor (the file has " + std::to_string(m.accessors.size()) + ")");
+  }
+  const tinygltf::Accessor& a = m.accessors[static_cast<std::size_t>(index)];
+  if (a.type != want_type) return fail(where + ": expected type " + type_name(want_type) + ", found " + type_name(a.type));
+  if (a.sparse.isSparse) return fail(where + ": sparse accessors are not supported in animation samplers");
+  const int comps = type_components(a.type);
+  const int csize = component_size(a.componentType);
+  const bool is_float = a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
+  if (!is_float && !(allow_normalized && a.normalized && csize > 0 && a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)) {
+    return fail(where + ": expected float components" + (allow_normalized ? " or normalized integers" : "") +
+                ", found component type " + std::to_string(a.componentType));
+  }
+  if (a.count > 100'000'000) return fail(where + ": count " + std::to_string(a.count) + " is absurd");
+  std::vector<double> out(a.count * static_cast<std::size_t>(comps), 0.0);
+  if (a.bufferView < 0) return out;  // glTF: no buffer view means zeros
+  if (a.bufferView >= static_cast<int>(m.bufferViews.size())) {
+    return fail(where + ": bufferView " + std::to_string(a.bufferView) + " does not exist");
+  }
+  const tinygltf::BufferView& view = m.bufferViews[static_cast<std::size_t>(a.bufferView)];
+  if (view.buffer < 0 || view.buffer >= static_cast<int>(m.buffers.size())) {
+    return fail(where + ": bufferView " + std::to_string(a.bufferView) + " names buffer " + std::to_string(view.buffer) +
+                ", which does not exist");
+  }
+  const std::vector<unsigned char>& data = m.buffers[static_cast<std::size_t>(view.buffer)].data;
+  if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset) {
+    return fail(where + ": bufferView " + std::to_string(a.bufferView) + " (" + std::to_string(view.byteLength) +
+                " bytes at " + std::to_string(view.byteOffset) + ") runs past the end of buffer " + std::to_string(view.buffer) +
+                " (" + std::to_string(data.size()) + " bytes; is a .bin file missing or short?)");
+  }
+  const std::size_t element = static_cast<std::size_t>(comps * csize);
+  const std::size_t stride = view.byteStride > 0 ? view.byteStride : element;
+  if (stride < element) return fail(where + ": byteStride " + std::to_string(stride) + " is smaller than an element");
+  if (a.count > 0) {
+    const std::size_t need = a.byteOffset + stride * (a.count - 1) + element;
+    if (a.byteOffset > view.byteLength || need > view.byteLength) {
+      return fail(where + ": needs " + std::to_string(need) + " bytes of bufferView " + std::to_string(a.bufferView) +
+                  ", which has " + std::to_string(view.byteLength));
+    }
+  }
+  const unsigned char* base = data.data() + view.byteOffset + a.byteOffset;
+  for (std::size_t i = 0; i < a.count; ++i) {
+    for (int c = 0; c < comps; ++c) {
+      const unsigned char* p = base + i * stride + static_cast<std::size_t>(c * csize);
+      double v = 0.0;
+      switch (a.componentType) {
+        case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+          float f;
+          std::memcpy(&f, p, 4);
+          v = f;
+          break;
+        }
+        case TINYGLTF_COMPONENT_TYPE_BYTE: v = std::max(static_cast<std::int8_t>(*p) / 127.0, -1.0); break;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: v = *p / 255.0; break;
+        case TINYGLTF_COMPONENT_TYPE_SHORT: {
+          std::int16_t s;
+          std::memcpy(&s, p, 2);
+          v = std::max(s / 32767.0, -1.0);
+          break;
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+          std::uint16_t s;
+          std::memcpy(&s, p, 2);
+          v = s / 65535.0;
+          break;
+        }
+        default: break;
+      }
+      if (!std::isfinite(v)) {
+        return fail(where + ": element " + std::to_string(i) + " component " + std::to_string(c) + " is not a finite number");
+      }
+      out[i * static_cast<std::size_t>(comps) + static_cast<std::size_t>(c)] = v;
+    }
+  }
+  return out;
+}
+
+int morph_target_count(const Model& m, const tinygltf::Node& node) {
+  if (!node.weights.empty()) return static_cast<int>(node.weights.size());
+  if (node.mesh >= 0 && node.mesh < static_cast<int>(m.meshes.size())) {
+    const auto& mesh = m.meshes[static_cast<std::size_t>(node.mesh)];
+    if (!mesh.weights.empty()) return static_cast<int>(mesh.weights.size());
+    if (!mesh.primitives.empty()) return static_cast<int>(mesh.primitives[0].targets.size());
+  }
+  return 0;
+}
+
+Result<GltfAnimations> convert(const Model& m) {
+  GltfAnimations out;
+  const std::size_t n = m.nodes.size();
+  out.nodes.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const tinygltf::Node& src = m.nodes[i];
+    GltfNode& node = out.nodes[i];
+    node.index = static_cast<int>(i);
+    node.name = src.name;
+    if (src.matrix.size() == 16) {
+      Mat4 mat;
+      for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) mat[c][r] = src.matrix[static_cast<std::size_t>(c * 4 + r)];
+      Vec3 skew;
+      Vec4 perspective;
+      if (!glm::decompose(mat, node.scale, node.rotation, node.translation, skew, perspective)) {
+        return fail("nodes[" + std::to_string(i) + "].matrix: not a translation-rotation-scale matrix");
+      }
+    }
+    if (src.translation.size() == 3) node.translation = Vec3(src.translation[0], src.translation[1], src.translation[2]);
+    if (src.rotation.size() == 4) node.rotation = from_xyzw(src.rotation[0], src.rotation[1], src.rotation[2], src.rotation[3]);
+    if (src.scale.size() == 3) node.scale = Vec3(src.scale[0], src.scale[1], src.scale[2]);
+    const int targets = morph_target_count(m, src);
+    if (!src.weights.empty()) {
+      node.weights = src.weights;
+    } else if (src.mesh >= 0 && src.mesh < static_cast<int>(m.meshes.size()) && !m.meshes[static_cast<std::size_t>(src.mesh)].weights.empty()) {
+      node.weights = m.meshes[static_cast<std::size_t>(src.mesh)].weights;
+    } else {
+      node.weights.assign(static_cast<std::size_t>(targets), 0.0);
+    }
+    for (int child : src.children) {
+      if (child < 0 || child >= static_cast<int>(n)) {
+        return fail("nodes[" + std::to_string(i) + "].children: node " + std::to_string(child) + " does not exist");
+      }
+      out.nodes[static_cast<std::size_t>(child)].parent = static_cast<int>(i);
+    }
+  }
+
+  for (std::size_t a = 0; a < m.animations.size(); ++a) {
+    const tinygltf::Animation& anim = m.animations[a];
+    const std::string at = "animations[" + std::to_string(a) + "]";
+    RawClip clip;
+    clip.name = anim.name.empty() ? "animation " + std::to_string(a) : anim.name;
+    for (std::size_t c = 0; c < anim.channels.size(); ++c) {
+      const tinygltf::AnimationChannel& ch = anim.channels[c];
+      const std::string cat = at + ".channels[" + std::to_string(c) + "]";
+      if (ch.target_node < 0) {
+        out.warnings.push_back(cat + ": no target node (an extension's target?), skipped");
+        continue;
+      }
+      if (ch.target_node >= static_cast<int>(n)) return fail(cat + ": target node " + std::to_string(ch.target_node) + " does not exist");
+      if (ch.sampler < 0 || ch.sampler >= static_cast<int>(anim.samplers.size())) {
+        return fail(cat + ": sampler " + std::to_string(ch.sampler) + " does not exist");
+      }
+      const tinygltf::AnimationSampler& sampler = anim.samplers[static_cast<std::size_t>(ch.sampler)];
+      const std::string sat = at + ".samplers[" + std::to_string(ch.sampler) + "]";
+      RawChannel channel;
+      channel.target = Target{out.nodes[static_cast<std::size_t>(ch.target_node)].name, ch.target_node, ch.target_path};
+      int want = TINYGLTF_TYPE_VEC3;
+      if (ch.target_path == "translation") {
+        channel.track.type = ValueType::Vec3;
+      } else if (ch.target_path == "rotation") {
+        channel.track.type = ValueType::Rotation;
+        want = TINYGLTF_TYPE_VEC4;
+      } else if (ch.target_path == "scale") {
+        channel.track.type = ValueType::Scale;
+      } else if (ch.target_path == "weights") {
+        channel.track.type = ValueType::Weights;
+        want = TINYGLTF_TYPE_SCALAR;
+      } else {
+        return fail(cat + ".target.path: expected translation, rotation, scale or weights, found \"" + ch.target_path + "\"");
+      }
+      Interpolation mode = Interpolation::Linear;
+      if (sampler.interpolation == "STEP") mode = Interpolation::Step;
+      else if (sampler.interpolation == "CUBICSPLINE") mode = Interpolation::CubicSpline;
+      else if (sampler.interpolation != "LINEAR" && !sampler.interpolation.empty()) {
+        return fail(sat + ".interpolation: expected LINEAR, STEP or CUBICSPLINE, found \"" + sampler.interpolation + "\"");
+      }
+      auto input = read_accessor(m, sampler.input, TINYGLTF_TYPE_SCALAR, false);
+      if (!input) return tl::unexpected(input.error().within(sat + ": input"));
+      auto output = read_accessor(m, sampler.output, want, ch.target_path == "rotation" || ch.target_path == "weights");
+      if (!output) return tl::unexpected(output.error().within(sat + ": output"));
+      const std::size_t keys = input->size();
+      if (keys == 0) return fail(sat + ": input accessor " + std::to_string(sampler.input) + " has no keys");
+      const std::size_t per_key = mode == Interpolation::CubicSpline ? 3 : 1;
+      std::size_t comps = static_cast<std::size_t>(type_components(want));
+      if (ch.target_path == "weights") {
+        if (output->size() % (keys * per_key) != 0) {
+          return fail(sat + ": output accessor " + std::to_string(sampler.output) + " has " + std::to_string(output->size()) +
+                      " values, not a multiple of " + std::to_string(keys * per_key) + " (keys x " +
+                      (per_key == 3 ? "3 x " : "") + "morph targets)");
+        }
+        comps = output->size() / (keys * per_key);
+        channel.track.components = static_cast<int>(comps);
+      }
+      if (output->size() != keys * per_key * comps) {
+        return fail(sat + ": output accessor " + std::to_string(sampler.output) + " has " +
+                    std::to_string(output->size() / comps) + " elements for " + std::to_string(keys) + " keys (expected " +
+                    std::to_string(keys * per_key) + ")");
+      }
+      for (std::size_t k = 0; k < keys; ++k) {
+        RawKey key;
+        key.time = (*input)[k];
+        key.interpolation = mode;
+        const double* o = output->data() + k * per_key * comps;
+        if (mode == Interpolation::CubicSpline) {
+          key.in_tangent.assign(o, o + comps);
+          key.value.assign(o + comps, o + 2 * comps);
+          key.out_tangent.assign(o + 2 * comps, o + 3 * comps);
+        } else {
+          key.value.assign(o, o + comps);
+        }
+        if (k > 0 && !(key.time > channel.track.keys.back().time)) {
+          return fail(sat + ": input accessor " + std::to_string(sampler.input) + ": key " + std::to_string(k) + " time " +
+                      to_text(key.time) + " s does not increase (glTF requires strictly increasing times)");
+        }
+        channel.track.keys.push_back(std::move(key));
+      }
+      if (auto built = Track::build(channel.track); !built) {
+        return tl::unexpected(built.error().within(sat + " (input accessor " + std::to_string(sampler.input) + ", output accessor " +
+                                                   std::to_string(sampler.output) + ")"));
+      }
+      clip.channels.push_back(std::move(channel));
+    }
+    out.clips.push_back(std::move(clip));
+  }
+  return out;
+}
+
+bool skip_images(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
+  return true;
+}
+
+struct MemoryFiles {
+  const std::map<std::string, std::vector<std::uint8_t>>* files;
+};
+
+bool memory_exists(const std::string& path, void* user) {
+  const auto* mem = static_cast<MemoryFiles*>(user);
+  return mem->files->count(path) > 0;
+}
+std::string memory_expand(const std::string& path, void*) { return path; }
+bool memory_read(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+  const auto* mem = static_cast<MemoryFiles*>(user);
+  auto it = mem->files->find(path);
+  if (it == mem->files->end()) {
+    if (err) *err += "file not given: " + path + "\n";
+    return false;
+  }
+  out->assign(it->second.begin(), it->second.end());
+  return true;
+}
+bool memory_write(std::string*, const std::string&, const std::vector<unsigned char>&, void*) { return false; }
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(),
+                                                 [](char a, char b) { return std::tolower(a) == std::tolower(b); });
+}
+
+std::string first_line(std::string s) {
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+  return s;
+}
+
+}  // namespace
+
+Result<GltfAnimations> read_gltf(const std::string& path) {
+  tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(skip_images, nullptr);
+  Model model;
+  std::string err, warn;
+  const bool ok = ends_with(path, ".glb") ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
+                                          : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+  if (!ok) return fail(path + ": " + (err.empty() ? "not a glTF 2.0 file" : first_line(err)));
+  auto out = convert(model);
+  if (!out) return tl::unexpected(out.error().within(path));
+  return out;
+}
+
+Result<GltfAnimations> read_gltf_from_memory(const std::string& name, std::span<const std::uint8_t> bytes,
+                                             const std::map<std::string, std::vector<std::uint8_t>>& files) {
+  if (bytes.size() > 0x7fffffffu) return fail(name + ": larger than 2 GiB");
+  tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(skip_images, nullptr);
+  MemoryFiles mem{&files};
+  loader.SetFsCallbacks(tinygltf::FsCallbacks{memory_exists, memory_expand, memory_read, memory_write, &mem});
+  Model model;
+  std::string err, warn;
+  const auto length = static_cast<unsigned int>(bytes.size());
+  const bool ok = ends_with(name, ".glb")
+                      ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), length, "")
+                      : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()), length, "");
+  if (!ok) return fail(name + ": " + (err.empty() ? "not a glTF 2.0 file" : first_line(err)));
+  auto out = convert(model);
+  if (!out) return tl::unexpected(out.error().within(name));
+  return out;
+}
+
+Result<std::vector<NodeSamples>> sample_nodes(const GltfAnimations& file, std::span<const double> times) {
+  std::vector<Clip> clips;
+  for (const RawClip& raw : file.clips) {
+    auto clip = Clip::build(raw);
+    if (!clip) return tl::unexpected(clip.error().within("clip " + raw.name));
+    clips.push_back(std::move(*clip));
+  }
+  std::set<int> animated;
+  std::set<int> weighted;
+  for (const Clip& clip : clips) {
+    for (std::size_t i = 0; i < clip.track_count(); ++i) {
+      const int node = clip.target(i).node_index;
+      if (node < 0 || node >= static_cast<int>(file.nodes.size())) continue;
+      animated.insert(node);
+      if (clip.target(i).property == "weights") weighted.insert(node);
+    }
+  }
+  std::vector<NodeSamples> out;
+  std::vector<int> slot(file.nodes.size(), -1);
+  for (int node : animated) {
+    slot[static_cast<std::size_t>(node)] = static_cast<int>(out.size());
+    NodeSamples s;
+    s.node = node;
+    s.name = file.nodes[static_cast<std::size_t>(node)].name;
+    s.has_weights = weighted.count(node) > 0;
+    out.push_back(std::move(s));
+  }
+  std::vector<float> values;
+  for (double t : times) {
+    for (NodeSamples& s : out) {
+      const GltfNode& rest = file.nodes[static_cast<std::size_t>(s.node)];
+      s.poses.push_back(NodePose{rest.translation, rest.rotation, rest.scale, rest.weights});
+    }
+    for (const Clip& clip : clips) {
+      values.assign(clip.value_count(), 0.0F);
+      clip.sample(t, values);
+      for (std::size_t i = 0; i < clip.track_count(); ++i) {
+        const Target& target = clip.target(i);
+        if (target.node_index < 0 || target.node_index >= static_cast<int>(slot.size())) continue;
+        NodePose& pose = out[static_cast<std::size_t>(slot[static_cast<std::size_t>(target.node_index)])].poses.back();
+        const float* v = &values[clip.offset(i)];
+        if (target.property == "translation") pose.translation = Vec3(v[0], v[1], v[2]);
+        else if (target.property == "rotation") pose.rotation = from_xyzw(v[0], v[1], v[2], v[3]);
+        else if (target.property == "scale") pose.scale = Vec3(v[0], v[1], v[2]);
+        else if (target.property == "weights") pose.weights.assign(v, v + clip.track(i).components());
+      }
+    }
+  }
+  return out;
+}
+
+namespace {
+
+// Appends floats to the one buffer and makes an accessor over them.
+struct BufferBuilder {
+  Model& model;
+  std::vector<unsigned char>& data() { return model.buffers[0].data; }
+
+  int add(const std::vector<float>& values, int type, bool with_bounds) {
+    auto& d = data();
+    while (d.size() % 4 != 0) d.push_back(0);
+    tinygltf::BufferView view;
+    view.buffer = 0;
+    view.byteOffset = d.size();
+    view.byteLength = values.size() * 4;
+    const std::size_t at = d.size();
+    d.resize(at + values.size() * 4);
+    std::memcpy(d.data() + at, values.data(), values.size() * 4);
+    model.bufferViews.push_back(view);
+    tinygltf::Accessor acc;
+    acc.bufferView = static_cast<int>(model.bufferViews.size() - 1);
+    acc.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+    acc.type = type;
+    const int comps = type_components(type);
+    acc.count = values.size() / static_cast<std::size_t>(comps);
+    if (with_bounds) {
+      acc.minValues.assign(static_cast<std::size_t>(comps), 1e300);
+      acc.maxValues.assign(static_cast<std::size_t>(comps), -1e300);
+      for (std::size_t i = 0; i < values.size(); ++i) {
+        auto& lo = acc.minValues[i % static_cast<std::size_t>(comps)];
+        auto& hi = acc.maxValues[i % static_cast<std::size_t>(comps)];
+        lo = std::min(lo, static_cast<double>(values[i]));
+        hi = std::max(hi, static_cast<double>(values[i]));
+      }
+    }
+    model.accessors.push_back(acc);
+    return static_cast<int>(model.accessors.size() - 1);
+  }
+};
+
+// A track as glTF sampler data: key times, output values, and the glTF interpolation.
+struct SamplerData {
+  std::vector<float> input;
+  std::vector<float> output;
+  std::string interpolation;
+};
+
+SamplerData export_track(const Track& track, double fps) {
+  SamplerData out;
+  const int C = track.components();
+  const std::size_t segments = track.segment_count();
+  const auto times = track.key_times();
+  bool all_step = true, all_linear = true, all_cubic = true;
+  for (std::size_t s = 0; s < segments; ++s) {
+    if (times[s + 1] == times[s]) continue;  // a jump: handled by dropping the earlier key
+    const auto kind = track.segment_kind(s);
+    const bool eased = track.segment_easing(s) != Ease::Linear;
+    all_step &= kind == Track::Kind::Constant;
+    all_linear &= !eased && (kind == Track::Kind::Linear || kind == Track::Kind::Slerp);
+    all_cubic &= !eased && (kind == Track::Kind::Cubic || (kind == Track::Kind::Linear && track.type() != ValueType::Rotation));
+  }
+  std::vector<float> value(static_cast<std::size_t>(C));
+  const auto push_key = [&](std::size_t k) {
+    // The value arriving at key k from its segment (the key's own value), sampled exactly.
+    track.sample(times[k], value);
+    out.input.push_back(times[k]);
+  };
+  if (segments == 0 || all_step || all_linear) {
+    out.interpolation = segments > 0 && all_step ? "STEP" : "LINEAR";
+    for (std::size_t k = 0; k < times.size(); ++k) {
+      if (k + 1 < times.size() && times[k + 1] == times[k]) continue;
+      push_key(k);
+      out.output.insert(out.output.end(), value.begin(), value.end());
+    }
+    return out;
+  }
+  if (all_cubic) {
+    out.interpolation = "CUBICSPLINE";
+    for (std::size_t k = 0; k < times.size(); ++k) {
+      push_key(k);
+      // in-tangent, value, out-tangent per key (per second): from the Bernstein controls,
+      // m0 = 3 (p1 - p0) / dt, m1 = 3 (p3 - p2) / dt; linear segments have the chord slope.
+      for (int c = 0; c < C; ++c) {
+        float in = 0.0F;
+        if (k > 0) {
+          const auto p = track.segment_controls(k - 1, c);
+          const float dt = times[k] - times[k - 1];
+          in = track.segment_kind(k - 1) == Track::Kind::Linear ? (p[3] - p[0]) / dt : 3.0F * (p[3] - p[2]) / dt;
+        }
+        out.output.push_back(in);
+      }
+      out.output.insert(out.output.end(), value.begin(), value.end());
+      for (int c = 0; c < C; ++c) {
+        float o = 0.0F;
+        if (k < segments) {
+          const auto p = track.segment_controls(k, c);
+          const float dt = times[k + 1] - times[k];
+          o = track.segment_kind(k) == Track::Kind::Linear ? (p[3] - p[0]) / dt : 3.0F * (p[1] - p[0]) / dt;
+        }
+        out.output.push_back(o);
+      }
+    }
+    return out;
+  }
+  // Bake: every key time plus a grid at fps, LINEAR between.
+  out.interpolation = "LINEAR";
+  std::vector<double> grid;
+  const double t0 = times.front(), t1 = times.back();
+  const double step = 1.0 / std::max(1.0, fps);
+  for (double t = t0; t < t1; t += step) grid.push_back(t);
+  for (float t : times) grid.push_back(t);
+  std::sort(grid.begin(), grid.end());
+  grid.erase(std::unique(grid.begin(), grid.end(), [](double a, double b) { return std::abs(a - b) < 1e-6; }), grid.end());
+  for (double t : grid) {
+    track.sample(t, value);
+    out.input.push_back(static_cast<float>(t));
+    out.output.insert(out.output.end(), value.begin(), value.end());
+  }
+  return out;
+}
+
+}  // namespace
+
+Result<std::string> gltf_bytes(std::span<const RawClip> clips, const GltfExportOptions& options,
+                               std::vector<std::string>* warnings) {
+  Model model;
+  model.asset.version = "2.0";
+  model.asset.generator = "Kinema";
+  model.buffers.resize(1);
+  BufferBuilder buffers{model};
+  std::map<std::string, int> node_of;
+  std::map<std::string, int> weights_of;  // node name -> morph target count
+  std::vector<Clip> built;
+  for (std::size_t i = 0; i < clips.size(); ++i) {
+    auto clip = Clip::build(clips[i]);
+    if (!clip) return tl::unexpected(clip.error().within("clip " + clips[i].name));
+    for (std::size_t t = 0; t < clip->track_count(); ++t) {
+      const Target& target = clip->target(t);
+      const std::string& p = target.property;
+      if (p != "translation" && p != "rotation" && p != "scale" && p != "weights") continue;
+      const std::string name = target.node.empty() ? "node " + std::to_string(target.node_index) : target.node;
+      if (!node_of.count(name)) {
+        node_of[name] = static_cast<int>(model.nodes.size());
+        tinygltf::Node node;
+        node.name = name;
+        model.nodes.push_back(node);
+      }
+      if (p == "weights") weights_of[name] = std::max(weights_of[name], clip->track(t).components());
+    }
+    built.push_back(std::move(*clip));
+  }
+  // A node with animated weights needs a mesh with that many morph targets: a single triangle
+  // whose targets do not move it.
+  for (const auto& [name, count] : weights_of) {
+    const int positions = buffers.add({0, 0, 0, 1, 0, 0, 0, 1, 0}, TINYGLTF_TYPE_VEC3, true);
+    const int zero = buffers.add(std::vector<float>(9, 0.0F), TINYGLTF_TYPE_VEC3, true);
+    tinygltf::Mesh mesh;
+    mesh.name = name;
+    tinygltf::Primitive prim;
+    prim.attributes["POSITION"] = positions;
+    prim.mode = TINYGLTF_MODE_TRIANGLES;
+    for (int i = 0; i < count; ++i) prim.targets.push_back({{"POSITION", zero}});
+    mesh.primitives.push_back(prim);
+    mesh.weights.assign(static_cast<std::size_t>(count), 0.0);
+    model.meshes.push_back(mesh);
+    model.nodes[static_cast<std::size_t>(node_of[name])].mesh = static_cast<int>(model.meshes.size() - 1);
+  }
+  for (std::size_t i = 0; i < built.size(); ++i) {
+    const Clip& clip = built[i];
+    tinygltf::Animation anim;
+    anim.name = clip.name();
+    for (std::size_t t = 0; t < clip.track_count(); ++t) {
+      const Target& target = clip.target(t);
+      const std::string& p = target.property;
+      if (p != "translation" && p != "rotation" && p != "scale" && p != "weights") {
+        if (warnings) warnings->push_back("clip " + clip.name() + ": " + target.node + "/" + p + " is not a glTF node property, skipped");
+        continue;
+      }
+      const std::string name = target.node.empty() ? "node " + std::to_string(target.node_index) : target.node;
+      const Track& track = clip.track(t);
+      const bool shape_ok = (p == "rotation" && track.type() == ValueType::Rotation) ||
+                            ((p == "translation" || p == "scale") && track.components() == 3) ||
+                            (p == "weights" && track.components() == weights_of[name]);
+      if (!shape_ok) {
+        if (warnings) warnings->push_back("clip " + clip.name() + ": " + name + "/" + p + " has the wrong type for glTF, skipped");
+        continue;
+      }
+      if (warnings && (track.before() != Extrapolation::Clamp || track.after() != Extrapolation::Clamp)) {
+        warnings->push_back("clip " + clip.name() + ": " + name + "/" + p + ": glTF clamps outside the keys; " +
+                            "the extrapolation is not exported");
+      }
+      const SamplerData data = export_track(track, options.bake_fps);
+      tinygltf::AnimationSampler sampler;
+      sampler.input = buffers.add(data.input, TINYGLTF_TYPE_SCALAR, true);
+      sampler.output = buffers.add(data.output, p == "weights" ? TINYGLTF_TYPE_SCALAR
+                                                : (p == "rotation" ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3), false);
+      sampler.interpolation = data.interpolation;
+      anim.samplers.push_back(sampler);
+      tinygltf::AnimationChannel channel;
+      channel.sampler = static_cast<int>(anim.samplers.size() - 1);
+      channel.target_node = node_of[name];
+      channel.target_path = p;
+      anim.channels.push_back(channel);
+    }
+    if (!anim.channels.empty()) model.animations.push_back(anim);
+  }
+  tinygltf::Scene scene;
+  for (std::size_t i = 0; i < model.nodes.size(); ++i) scene.nodes.push_back(static_cast<int>(i));
+  model.scenes.push_back(scene);
+  model.defaultScene = 0;
+  if (model.buffers[0].data.empty()) model.buffers.clear();
+  tinygltf::TinyGLTF writer;
+  std::ostringstream stream;
+  if (!writer.WriteGltfSceneToStream(&model, stream, !options.binary, options.binary)) {
+    return fail("tinygltf could not write the file");
+  }
+  return stream.str();
+}
+
+Result<std::vector<std::string>> write_gltf(const std::string& path, std::span<const RawClip> clips,
+                                            const GltfExportOptions& options) {
+  std::vector<std::string> warnings;
+  GltfExportOptions o = options;
+  if (ends_with(path, ".glb")) o.binary = true;
+  auto bytes = gltf_bytes(clips, o, &warnings);
+  if (!bytes) return tl::unexpected(bytes.error().within(path));
+  if (auto ok = write_file_atomically(path, *bytes); !ok) return tl::unexpected(ok.error());
+  return warnings;
+}
+
+}  // namespace kinema::anim
