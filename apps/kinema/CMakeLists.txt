@@ -1,10 +1,13 @@
 # SPDX-License-Identifier: MIT
 # SPDX-FileCopyrightText: Kinema contributors
-add_executable(kinema main.cpp curve_command.cpp parse.cpp)
+add_executable(kinema main.cpp anim_command.cpp curve_command.cpp parse.cpp)
 target_include_directories(kinema PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${KINEMA_CLI11_DIR})
-target_link_libraries(kinema PRIVATE kinema::curve)
+target_link_libraries(kinema PRIVATE kinema::anim)
 
 if(KINEMA_BUILD_TESTS)
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/cli_test_files)
   add_test(NAME cli_tests
-           COMMAND ${CMAKE_COMMAND} -DKINEMA=$<TARGET_FILE:kinema> -P ${PROJECT_SOURCE_DIR}/tests/cli/cli_test.cmake)
+           COMMAND ${CMAKE_COMMAND} -DKINEMA=$<TARGET_FILE:kinema> -DCOMPARE=$<TARGET_FILE:kinema_compare_samples>
+                   -DSCENES=${PROJECT_SOURCE_DIR}/scenes -DSHARED=${KINEMA_SHARED_DATA_DIR} -DTMP=${CMAKE_BINARY_DIR}/cli_test_files
+                   -P ${PROJECT_SOURCE_DIR}/tests/cli/cli_test.cmake)
 endif()

@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "anim_command.h"
 #include "curve_command.h"
 
 int main(int argc, char** argv) {
@@ -15,6 +16,10 @@ int main(int argc, char** argv) {
 
   kinema::cli::CurveOptions curve_options;
   CLI::App* curve = kinema::cli::add_curve_command(app, curve_options);
+  kinema::cli::SampleOptions sample_options;
+  CLI::App* sample = kinema::cli::add_sample_command(app, sample_options);
+  kinema::cli::ConvertOptions convert_options;
+  CLI::App* convert = kinema::cli::add_convert_command(app, convert_options);
 
   try {
     app.parse(argc, argv);
@@ -32,5 +37,7 @@ int main(int argc, char** argv) {
     curve_options.degree_given = curve->count("--degree") > 0;
     return kinema::cli::run_curve_command(curve_options);
   }
+  if (sample->parsed()) return kinema::cli::run_sample_command(sample_options);
+  if (convert->parsed()) return kinema::cli::run_convert_command(convert_options);
   return 2;
 }

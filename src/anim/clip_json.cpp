@@ -286,7 +286,8 @@ Result<RawClip> clip_from_json_text(std::string_view text) {
   if (j.is_discarded()) {
     // Parse again with exceptions on, for the byte position of the error.
     try {
-      (void)json::parse(text.begin(), text.end());
+      const json again = json::parse(text.begin(), text.end());
+      (void)again;
     } catch (const json::parse_error& e) {
       return fail(std::string("not valid JSON: ") + e.what());
     }

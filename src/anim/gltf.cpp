@@ -455,7 +455,7 @@ SamplerData export_track(const Track& track, double fps) {
   const auto push_key = [&](std::size_t k) {
     // The value arriving at key k from its segment (the key's own value), sampled exactly.
     track.sample(times[k], value);
-    out.input.push_back(times[k]);
+    out.input.push_back(static_cast<float>(times[k]));
   };
   if (segments == 0 || all_step || all_linear) {
     out.interpolation = segments > 0 && all_step ? "STEP" : "LINEAR";
@@ -476,7 +476,7 @@ SamplerData export_track(const Track& track, double fps) {
         float in = 0.0F;
         if (k > 0) {
           const auto p = track.segment_controls(k - 1, c);
-          const float dt = times[k] - times[k - 1];
+          const float dt = static_cast<float>(times[k] - times[k - 1]);
           in = track.segment_kind(k - 1) == Track::Kind::Linear ? (p[3] - p[0]) / dt : 3.0F * (p[3] - p[2]) / dt;
         }
         out.output.push_back(in);
@@ -486,7 +486,7 @@ SamplerData export_track(const Track& track, double fps) {
         float o = 0.0F;
         if (k < segments) {
           const auto p = track.segment_controls(k, c);
-          const float dt = times[k + 1] - times[k];
+          const float dt = static_cast<float>(times[k + 1] - times[k]);
           o = track.segment_kind(k) == Track::Kind::Linear ? (p[3] - p[0]) / dt : 3.0F * (p[1] - p[0]) / dt;
         }
         out.output.push_back(o);
@@ -500,7 +500,7 @@ SamplerData export_track(const Track& track, double fps) {
   const double t0 = times.front(), t1 = times.back();
   const double step = 1.0 / std::max(1.0, fps);
   for (double t = t0; t < t1; t += step) grid.push_back(t);
-  for (float t : times) grid.push_back(t);
+  for (double t : times) grid.push_back(t);
   std::sort(grid.begin(), grid.end());
   grid.erase(std::unique(grid.begin(), grid.end(), [](double a, double b) { return std::abs(a - b) < 1e-6; }), grid.end());
   for (double t : grid) {

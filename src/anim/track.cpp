@@ -156,14 +156,11 @@ Result<Track> Track::build(const RawTrack& raw) {
   track.after_ = raw.after;
   track.color_space_ = raw.color_space;
   track.times_.resize(n);
-  for (std::size_t k = 0; k < n; ++k) track.times_[k] = static_cast<float>(raw.keys[k].time);
-  for (std::size_t k = 1; k < n; ++k) {
-    if (track.times_[k] < track.times_[k - 1]) return fail(key_at(k) + ".time: out of order once rounded to float32");
-  }
+  for (std::size_t k = 0; k < n; ++k) track.times_[k] = raw.keys[k].time;
   track.first_.assign(v.begin(), v.begin() + C);
   track.last_.assign(v.end() - C, v.end());
   const std::size_t segments = n - 1;
-  track.inv_dt_.assign(segments, 0.0F);
+  track.inv_dt_.assign(segments, 0.0);
   track.kind_.assign(segments, Kind::Constant);
   track.ease_.assign(segments, Ease::Linear);
   track.control_.assign(segments * 4 * C, 0.0F);
@@ -281,7 +278,7 @@ Result<Track> Track::build(const RawTrack& raw) {
       for (int c = 0; c < C; ++c) p[4 * c] = static_cast<float>(val(s + 1, c));
       continue;
     }
-    track.inv_dt_[s] = static_cast<float>(1.0 / dt);
+    track.inv_dt_[s] = 1.0 / dt;
     track.ease_[s] = key.easing;
     Interpolation mode = key.interpolation;
     switch (mode) {
@@ -388,9 +385,9 @@ Result<Track> Track::build(const RawTrack& raw) {
   };
   if (segments > 0 && raw.type != ValueType::Rotation) {
     std::size_t first_seg = 0;
-    while (first_seg + 1 < segments && track.inv_dt_[first_seg] == 0.0F) ++first_seg;
+    while (first_seg + 1 < segments && track.inv_dt_[first_seg] == 0.0) ++first_seg;
     std::size_t last_seg = segments - 1;
-    while (last_seg > 0 && track.inv_dt_[last_seg] == 0.0F) --last_seg;
+    while (last_seg > 0 && track.inv_dt_[last_seg] == 0.0) --last_seg;
     for (int c = 0; c < C; ++c) {
       track.slope_before_[c] = static_cast<float>(end_slope(first_seg, false, c));
       track.slope_after_[c] = static_cast<float>(end_slope(last_seg, true, c));
@@ -415,7 +412,7 @@ std::pair<Handle, Handle> Track::handles(std::size_t k, int c) const noexcept {
 void Track::evaluate(std::uint32_t s, double t, float* out) const noexcept {
   const int C = components_;
   const float* p = &control_[static_cast<std::size_t>(s) * 4 * C];
-  double ud = (t - static_cast<double>(times_[s])) * static_cast<double>(inv_dt_[s]);
+  double ud = (t - times_[s]) * inv_dt_[s];
   if (ease_[s] != Ease::Linear) ud = ease(ease_[s], ud);
   const float u = static_cast<float>(ud);
   switch (kind_[s]) {
@@ -492,12 +489,10 @@ void Track::sample_in_range(double t, std::uint32_t& s, float* out) const noexce
   // times_[s] <= t < times_[s + 1]; forward playback moves on by a segment or two.
   const std::uint32_t last = static_cast<std::uint32_t>(times_.size() - 2);
   if (s > last || t < times_[s]) {
-    s = static_cast<std::uint32_t>(std::upper_bound(times_.begin(), times_.end() - 1, static_cast<float>(t)) - times_.begin());
+    s = static_cast<std::uint32_t>(std::upper_bound(times_.begin(), times_.end() - 1, t) - times_.begin());
     s = s > 0 ? s - 1 : 0;
   }
   while (s < last && t >= times_[s + 1]) ++s;
-  // float rounding of t against the float key times: step back when needed.
-  while (s > 0 && t < times_[s]) --s;
   evaluate(s, t, out);
 }
 

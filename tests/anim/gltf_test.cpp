@@ -38,7 +38,9 @@ void expect_matches_reference(const std::string& model, const std::string& file)
     const NodeSamples& mine = (*sampled)[n];
     const nlohmann::json& theirs = ref["nodes"][n];
     ASSERT_EQ(mine.node, theirs["node"].get<int>());
-    if (theirs.contains("name")) EXPECT_EQ(mine.name, theirs["name"].get<std::string>());
+    if (theirs.contains("name")) {
+      EXPECT_EQ(mine.name, theirs["name"].get<std::string>());
+    }
     ASSERT_EQ(mine.poses.size(), theirs["samples"].size());
     for (std::size_t i = 0; i < times.size(); ++i) {
       const NodePose& p = mine.poses[i];

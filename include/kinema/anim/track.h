@@ -7,7 +7,7 @@
 // ozz-animation's RawAnimation and Animation).
 //
 // Runtime values are float32, as in glTF and ozz-animation: 7 significant digits, half the memory and
-// bandwidth of doubles. Times are seconds.
+// bandwidth of doubles. Times are seconds, kept in double.
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -138,7 +138,7 @@ class Track {
   [[nodiscard]] std::size_t key_count() const noexcept { return times_.size(); }
   [[nodiscard]] double start_time() const noexcept { return times_.front(); }
   [[nodiscard]] double end_time() const noexcept { return times_.back(); }
-  [[nodiscard]] std::span<const float> key_times() const noexcept { return times_; }
+  [[nodiscard]] std::span<const double> key_times() const noexcept { return times_; }
   [[nodiscard]] Extrapolation before() const noexcept { return before_; }
   [[nodiscard]] Extrapolation after() const noexcept { return after_; }
   /// The resolved Bezier handles of component c at key k (auto handles computed), as (time, value)
@@ -171,8 +171,9 @@ class Track {
   Extrapolation after_ = Extrapolation::Clamp;
   ColorSpace color_space_ = ColorSpace::Linear;
   bool normalise_ = false;  // a rotation with curved segments
-  std::vector<float> times_;      // key times, s
-  std::vector<float> inv_dt_;     // per segment, 1 / duration (0 for zero-length)
+  // Times stay double: a key at 0.6 s must be hit by t = 0.6, which a float key (0.6000000238) is not.
+  std::vector<double> times_;     // key times, s
+  std::vector<double> inv_dt_;    // per segment, 1 / duration (0 for zero-length)
   std::vector<Kind> kind_;        // per segment
   std::vector<Ease> ease_;        // per segment
   std::vector<float> control_;    // per segment and component: 4 Bernstein values (Linear: p0, p3)

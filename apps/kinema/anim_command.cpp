@@ -1,0 +1,227 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: Kinema contributors
+#include "anim_command.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "kinema/anim/clip_json.h"
+#include "kinema/anim/gltf.h"
+#include "parse.h"
+
+namespace kinema::cli {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+constexpr const char* kSampleHelp = R"(Samples key-frame animation and prints JSON.
+
+For a glTF file (.gltf or .glb), every animation in the file is sampled at the same times (each
+from its own start; values clamp outside the keys, as glTF says), and the output is
+  {"times": [...], "nodes": [{"node": index, "name": ..., "samples": [{"t": ..., "translation": [x,y,z],
+   "rotation": [x,y,z,w], "scale": [x,y,z], "weights": [...]}]}]}
+with the local transform of every animated node ("weights" where a weights channel animates it).
+With --clip NAME only that animation is sampled.
+
+For a Kinema clip file (.json, docs/animation.md), the output is
+  {"clip": name, "times": [...], "targets": [{"node": ..., "property": ..., "type": ..., "values": [[...], ...]}]}
+with one value per time for each track.
+
+Times come from --at t1,t2,... or from --fps N: 0, 1/N, 2/N, ... up to the last key, and the last key's
+time itself. Bad input prints an error naming the file and the field and exits with status 2.)";
+
+bool has_suffix(const std::string& s, const std::string& suffix) {
+  if (s.size() < suffix.size()) return false;
+  return std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(), [](char a, char b) { return std::tolower(a) == b; });
+}
+
+bool is_gltf(const std::string& path) { return has_suffix(path, ".gltf") || has_suffix(path, ".glb"); }
+
+int error(const std::string& command, const std::string& message) {
+  std::cerr << "kinema " << command << ": " << message << "\n";
+  return 2;
+}
+
+Result<std::vector<double>> times_for(const SampleOptions& o, double end) {
+  if (!o.at.empty() && o.fps > 0.0) return fail("give --at or --fps, not both");
+  if (!o.at.empty()) {
+    auto t = parse_number_list(o.at);
+    if (!t) return tl::unexpected(t.error().within("--at"));
+    return t;
+  }
+  if (!(o.fps > 0.0) || !std::isfinite(o.fps)) return fail("--fps: expected a rate above 0 (or give --at)");
+  if (end / o.fps > 0.0 && end * o.fps > 10'000'000) return fail("--fps: more than 10 million samples");
+  std::vector<double> times;
+  for (long long i = 0;; ++i) {
+    const double t = static_cast<double>(i) / o.fps;
+    if (t > end + 1e-9) break;
+    times.push_back(t);
+  }
+  if (times.empty() || std::abs(times.back() - end) > 1e-9) times.push_back(end);
+  return times;
+}
+
+json vec(std::initializer_list<double> v) {
+  json a = json::array();
+  for (double x : v) a.push_back(for_output(x));
+  return a;
+}
+
+int sample_gltf(const SampleOptions& o) {
+  auto file = anim::read_gltf(o.file);
+  if (!file) return error("sample", file.error().message);
+  if (!o.clip.empty()) {
+    auto it = std::find_if(file->clips.begin(), file->clips.end(), [&](const anim::RawClip& c) { return c.name == o.clip; });
+    if (it == file->clips.end()) {
+      std::string names;
+      for (const auto& c : file->clips) names += (names.empty() ? "" : ", ") + c.name;
+      return error("sample", "--clip: " + o.file + " has no animation named \"" + o.clip + "\" (it has: " + names + ")");
+    }
+    file->clips = {*it};
+  }
+  double end = 0.0;
+  for (const auto& raw : file->clips) {
+    auto clip = anim::Clip::build(raw);
+    if (clip) end = std::max(end, clip->duration());
+  }
+  auto times = times_for(o, end);
+  if (!times) return error("sample", times.error().message);
+  auto sampled = anim::sample_nodes(*file, *times);
+  if (!sampled) return error("sample", o.file + ": " + sampled.error().message);
+  json out;
+  out["times"] = json::array();
+  for (double t : *times) out["times"].push_back(for_output(t));
+  out["nodes"] = json::array();
+  for (const anim::NodeSamples& node : *sampled) {
+    json n;
+    n["node"] = node.node;
+    if (!node.name.empty()) n["name"] = node.name;
+    n["samples"] = json::array();
+    for (std::size_t i = 0; i < times->size(); ++i) {
+      const anim::NodePose& p = node.poses[i];
+      json s;
+      s["t"] = for_output((*times)[i]);
+      s["translation"] = vec({p.translation.x, p.translation.y, p.translation.z});
+      s["rotation"] = vec({p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w});
+      s["scale"] = vec({p.scale.x, p.scale.y, p.scale.z});
+      if (node.has_weights) {
+        s["weights"] = json::array();
+        for (double w : p.weights) s["weights"].push_back(for_output(w));
+      }
+      n["samples"].push_back(s);
+    }
+    out["nodes"].push_back(n);
+  }
+  std::cout << out.dump() << "\n";
+  return 0;
+}
+
+int sample_clip(const SampleOptions& o) {
+  auto raw = anim::read_clip_file(o.file);
+  if (!raw) return error("sample", raw.error().message);
+  if (!o.clip.empty() && o.clip != raw->name) {
+    return error("sample", "--clip: " + o.file + " holds the clip \"" + raw->name + "\", not \"" + o.clip + "\"");
+  }
+  auto clip = anim::Clip::build(*raw);
+  if (!clip) return error("sample", o.file + ": " + clip.error().message);
+  auto times = times_for(o, clip->duration());
+  if (!times) return error("sample", times.error().message);
+  json out;
+  out["clip"] = clip->name();
+  out["times"] = json::array();
+  for (double t : *times) out["times"].push_back(for_output(t));
+  std::vector<float> values(clip->value_count());
+  std::vector<json> per_track(clip->track_count(), json::array());
+  anim::ClipCursor cursor = clip->make_cursor();
+  for (double t : *times) {
+    clip->sample(t, cursor, values);
+    for (std::size_t i = 0; i < clip->track_count(); ++i) {
+      json v = json::array();
+      for (int c = 0; c < clip->track(i).components(); ++c) v.push_back(for_output(values[clip->offset(i) + static_cast<std::size_t>(c)]));
+      per_track[i].push_back(clip->track(i).components() == 1 ? v[0] : v);
+    }
+  }
+  out["targets"] = json::array();
+  for (std::size_t i = 0; i < clip->track_count(); ++i) {
+    out["targets"].push_back({{"node", clip->target(i).node},
+                              {"property", clip->target(i).property},
+                              {"type", anim::to_string(clip->track(i).type())},
+                              {"values", per_track[i]}});
+  }
+  std::cout << out.dump() << "\n";
+  return 0;
+}
+
+}  // namespace
+
+CLI::App* add_sample_command(CLI::App& app, SampleOptions& o) {
+  CLI::App* cmd = app.add_subcommand("sample", "Sample a glTF file's animations or a Kinema clip at times; print JSON");
+  cmd->footer(kSampleHelp);
+  cmd->add_option("file", o.file, "a .gltf, .glb or Kinema clip .json file")->required();
+  cmd->add_option("--at", o.at, "times in seconds: t1,t2,...");
+  cmd->add_option("--fps", o.fps, "sample at this rate from 0 to the end");
+  cmd->add_option("--clip", o.clip, "only the animation with this name");
+  return cmd;
+}
+
+CLI::App* add_convert_command(CLI::App& app, ConvertOptions& o) {
+  CLI::App* cmd = app.add_subcommand("convert", "Convert between Kinema clip files (.json) and glTF (.gltf, .glb)");
+  cmd->footer(
+      "clip.json -> out.gltf|out.glb writes the clip as a glTF animation (translation, rotation, scale and\n"
+      "weights tracks; STEP, LINEAR or CUBICSPLINE where exact, otherwise baked at --bake-fps).\n"
+      "in.gltf|in.glb -> clip.json writes one animation (--clip NAME when the file has several).\n"
+      "Files are written atomically: a failed conversion leaves any earlier output untouched.");
+  cmd->add_option("input", o.input, "input file")->required();
+  cmd->add_option("output", o.output, "output file")->required();
+  cmd->add_option("--clip", o.clip, "the glTF animation to convert");
+  cmd->add_option("--bake-fps", o.bake_fps, "rate for baking segments glTF cannot express (default 60)");
+  return cmd;
+}
+
+int run_sample_command(const SampleOptions& o) {
+  if (o.at.empty() && !(o.fps > 0.0)) return error("sample", "give the times with --at t1,t2,... or --fps N");
+  return is_gltf(o.file) ? sample_gltf(o) : sample_clip(o);
+}
+
+int run_convert_command(const ConvertOptions& o) {
+  if (!(o.bake_fps > 0.0) || !std::isfinite(o.bake_fps) || o.bake_fps > 10000.0) {
+    return error("convert", "--bake-fps: expected a rate from above 0 to 10000");
+  }
+  if (!is_gltf(o.input) && is_gltf(o.output)) {
+    auto raw = anim::read_clip_file(o.input);
+    if (!raw) return error("convert", raw.error().message);
+    auto warnings = anim::write_gltf(o.output, std::span<const anim::RawClip>(&*raw, 1), {o.bake_fps, false});
+    if (!warnings) return error("convert", warnings.error().message);
+    for (const auto& w : *warnings) std::cerr << "kinema convert: warning: " << w << "\n";
+    return 0;
+  }
+  if (is_gltf(o.input) && has_suffix(o.output, ".json")) {
+    auto file = anim::read_gltf(o.input);
+    if (!file) return error("convert", file.error().message);
+    if (file->clips.empty()) return error("convert", o.input + ": the file has no animations");
+    std::string names;
+    for (const auto& c : file->clips) names += (names.empty() ? "" : ", ") + c.name;
+    const anim::RawClip* chosen = nullptr;
+    if (o.clip.empty()) {
+      if (file->clips.size() > 1) {
+        return error("convert", o.input + " has " + std::to_string(file->clips.size()) +
+                                    " animations; choose one with --clip NAME (" + names + ")");
+      }
+      chosen = &file->clips[0];
+    } else {
+      for (const auto& c : file->clips) {
+        if (c.name == o.clip) chosen = &c;
+      }
+      if (!chosen) return error("convert", "--clip: " + o.input + " has no animation \"" + o.clip + "\" (it has: " + names + ")");
+    }
+    auto ok = anim::write_clip_file(o.output, *chosen);
+    if (!ok) return error("convert", ok.error().message);
+    return 0;
+  }
+  return error("convert", "converts a clip .json to .gltf/.glb or a .gltf/.glb to a clip .json, not " + o.input + " to " + o.output);
+}
+
+}  // namespace kinema::cli

@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: Kinema contributors
+#pragma once
+// `kinema sample` and `kinema convert`: key-frame animation from glTF files and Kinema clip files.
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace kinema::cli {
+
+struct SampleOptions {
+  std::string file;  ///< .gltf, .glb or .json (a Kinema clip)
+  std::string at;    ///< times, "0,0.5,1"
+  double fps = 0.0;  ///< or a rate: 0, 1/fps, ... up to the end, and the end itself
+  std::string clip;  ///< only this animation (by name)
+};
+
+struct ConvertOptions {
+  std::string input;   ///< .json, .gltf or .glb
+  std::string output;  ///< .json, .gltf or .glb
+  std::string clip;    ///< which animation of a glTF file becomes the clip file
+  double bake_fps = 60.0;
+};
+
+CLI::App* add_sample_command(CLI::App& app, SampleOptions& options);
+CLI::App* add_convert_command(CLI::App& app, ConvertOptions& options);
+
+/// Prints the samples as JSON on stdout and returns 0, or an error on stderr and returns 2.
+int run_sample_command(const SampleOptions& options);
+/// Converts between clip files and glTF; returns 0, or 2 with an error on stderr.
+int run_convert_command(const ConvertOptions& options);
+
+}  // namespace kinema::cli

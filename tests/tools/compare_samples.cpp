@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: Kinema contributors
+// compare_samples REFERENCE OUTPUT TOLERANCE: checks that `kinema sample` output (OUTPUT) has the
+// shape of a reference_samples.json file (REFERENCE) and agrees with it within TOLERANCE, q and -q
+// counting as the same rotation. Prints the worst difference; exits 1 on any mismatch.
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+int failures = 0;
+double worst = 0.0;
+
+void check(bool ok, const std::string& what) {
+  if (!ok && failures++ < 20) std::cerr << "mismatch: " << what << "\n";
+}
+
+void compare(const nlohmann::json& a, const nlohmann::json& b, double tol, const std::string& where, bool quaternion) {
+  check(a.is_array() && b.is_array() && a.size() == b.size(), where + ": sizes differ");
+  if (!a.is_array() || !b.is_array() || a.size() != b.size()) return;
+  double dot = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) dot += a[i].get<double>() * b[i].get<double>();
+  const double sign = quaternion && dot < 0.0 ? -1.0 : 1.0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const double d = std::abs(sign * a[i].get<double>() - b[i].get<double>());
+    worst = std::max(worst, d);
+    check(d <= tol, where + "[" + std::to_string(i) + "]: " + a[i].dump() + " vs " + b[i].dump());
+  }
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 4) {
+    std::cerr << "usage: compare_samples REFERENCE OUTPUT TOLERANCE\n";
+    return 2;
+  }
+  std::ifstream ra(argv[1]), rb(argv[2]);
+  const auto ref = nlohmann::json::parse(ra, nullptr, false);
+  const auto out = nlohmann::json::parse(rb, nullptr, false);
+  if (ref.is_discarded() || out.is_discarded()) {
+    std::cerr << "compare_samples: cannot parse " << (ref.is_discarded() ? argv[1] : argv[2]) << "\n";
+    return 1;
+  }
+  const double tol = std::stod(argv[3]);
+  compare(ref["times"], out["times"], 1e-12, "times", false);
+  check(ref["nodes"].size() == out["nodes"].size(), "node count");
+  for (std::size_t n = 0; n < std::min(ref["nodes"].size(), out["nodes"].size()); ++n) {
+    const auto& a = ref["nodes"][n];
+    const auto& b = out["nodes"][n];
+    const std::string where = "nodes[" + std::to_string(n) + "]";
+    check(a["node"] == b["node"], where + ".node");
+    check(a.value("name", std::string()) == b.value("name", std::string()), where + ".name");
+    check(a["samples"].size() == b["samples"].size(), where + ".samples count");
+    for (std::size_t i = 0; i < std::min(a["samples"].size(), b["samples"].size()); ++i) {
+      const auto& sa = a["samples"][i];
+      const auto& sb = b["samples"][i];
+      const std::string at = where + ".samples[" + std::to_string(i) + "]";
+      for (const char* key : {"translation", "rotation", "scale", "weights"}) {
+        check(sa.contains(key) == sb.contains(key), at + "." + key + " present in one only");
+        if (sa.contains(key) && sb.contains(key)) compare(sa[key], sb[key], tol, at + "." + key, std::string(key) == "rotation");
+      }
+    }
+  }
+  std::cout << "worst difference " << worst << ", " << failures << " mismatches\n";
+  return failures == 0 ? 0 : 1;
+}
