@@ -8,3 +8,5 @@ cd "$(dirname "$0")/.."
 bash scripts/build.sh >/dev/null
 cd web
 node bench/curves.bench.mjs --native ../build/release/bench/kinema_curve_bench "$@"
+echo
+node bench/anim.bench.mjs --native ../build/release/bench/kinema_anim_bench "$@"

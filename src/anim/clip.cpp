@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "kinema/core/format.h"
 
@@ -39,6 +40,55 @@ Result<Clip> Clip::build(const RawClip& raw) {
       return fail("markers[" + std::to_string(i) + "].time: expected a finite number, found " + to_text(raw.markers[i].time));
     }
   }
+  // Tracks of at most 4 components with plain segments go into blocks of 4 of the same size.
+  std::vector<std::uint32_t> blocked;
+  for (std::size_t i = 0; i < clip.tracks_.size(); ++i) {
+    const Track& track = clip.tracks_[i];
+    bool plain = false;
+    for (std::size_t s = 0; s < track.segment_count() && !plain; ++s) {
+      HotSegment h;
+      track.make_hot(static_cast<std::uint32_t>(s), h);
+      plain = h.start <= h.end;
+    }
+    (plain ? blocked : clip.unblocked_).push_back(static_cast<std::uint32_t>(i));
+  }
+  std::stable_sort(blocked.begin(), blocked.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return clip.tracks_[a].components() < clip.tracks_[b].components();
+  });
+  clip.lane_of_track_.assign(clip.tracks_.size(), static_cast<std::uint32_t>(-1));
+  for (std::size_t k = 0; k < blocked.size();) {
+    const int comps = clip.tracks_[blocked[k]].components();
+    clip.block_components_.push_back(static_cast<std::uint8_t>(comps));
+    for (int lane = 0; lane < 4; ++lane) {
+      if (k < blocked.size() && clip.tracks_[blocked[k]].components() == comps) {
+        clip.lane_of_track_[blocked[k]] = static_cast<std::uint32_t>(clip.lane_track_.size());
+        clip.lane_track_.push_back(blocked[k++]);
+      } else {
+        clip.lane_track_.push_back(static_cast<std::uint32_t>(-1));
+      }
+    }
+  }
+  std::size_t base = 0;
+  for (std::size_t i = 0; i < clip.tracks_.size(); ++i) {
+    const Track& track = clip.tracks_[i];
+    clip.record_base_.push_back(base);
+    base += track.segment_count();
+    if (clip.lane_of_track_[i] == static_cast<std::uint32_t>(-1)) continue;
+    for (std::size_t s = 0; s < track.segment_count(); ++s) {
+      HotSegment h;
+      track.make_hot(static_cast<std::uint32_t>(s), h);
+      if (h.start > h.end) continue;
+      h.track = static_cast<std::uint32_t>(i);
+      clip.records_.push_back(h);
+    }
+  }
+  std::stable_sort(clip.records_.begin(), clip.records_.end(),
+                   [](const HotSegment& a, const HotSegment& b) { return a.start < b.start; });
+  clip.record_of_.assign(base, static_cast<std::uint32_t>(-1));
+  for (std::size_t r = 0; r < clip.records_.size(); ++r) {
+    const HotSegment& h = clip.records_[r];
+    clip.record_of_[clip.record_base_[h.track] + h.segment] = static_cast<std::uint32_t>(r);
+  }
   clip.markers_ = raw.markers;
   std::stable_sort(clip.markers_.begin(), clip.markers_.end(), [](const Marker& a, const Marker& b) { return a.time < b.time; });
   return clip;
@@ -50,11 +100,107 @@ void Clip::sample(double t, std::span<float> out) const noexcept {
   }
 }
 
-void Clip::sample(double t, ClipCursor& cursor, std::span<float> out) const noexcept {
-  if (cursor.tracks.size() != tracks_.size()) cursor.tracks.assign(tracks_.size(), TrackCursor{});
-  float* o = out.data();
+namespace {
+
+// GCC/clang vector extensions: SSE natively, SIMD128 in wasm, the same lane arithmetic on both.
+using F4 = float __attribute__((vector_size(16)));
+using U4 = std::uint32_t __attribute__((vector_size(16)));
+
+template <class V, class T>
+V load(const T* p) noexcept {
+  V v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+constexpr std::uint32_t kAll = 0xffffffffu;
+
+void put(HotBlock& block, int lane, const HotSegment& h, int comps) noexcept {
+  block.start[lane] = h.start;
+  block.end[lane] = h.end;
+  block.inv_dt[lane] = h.inv_dt;
+  block.cubic[lane] = h.kind == 3 ? kAll : 0u;
+  block.linear[lane] = h.kind == 2 ? kAll : 0u;
+  block.constant[lane] = h.kind == 1 ? kAll : 0u;
+  for (int c = 0; c < comps; ++c)
+    for (int j = 0; j < 4; ++j) block.p[c][j][lane] = h.p[4 * c + j];
+}
+
+}  // namespace
+
+void Clip::restart(double t, ClipCursor& cursor) const noexcept {
+  cursor.tracks.assign(tracks_.size(), TrackCursor{});
+  cursor.blocks.assign(block_components_.size(), HotBlock{});
   for (std::size_t i = 0; i < tracks_.size(); ++i) {
-    tracks_[i].sample(t, cursor.tracks[i], std::span<float>(o + offsets_[i], offsets_[i + 1] - offsets_[i]));
+    const Track& track = tracks_[i];
+    const std::uint32_t lane = lane_of_track_[i];
+    if (lane == static_cast<std::uint32_t>(-1) || !(t >= track.start_time() && t < track.end_time())) continue;
+    const auto times = track.key_times();
+    const auto s = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin()) - 1;
+    cursor.tracks[i].segment = static_cast<std::uint32_t>(s);
+    const std::uint32_t r = record_of_[record_base_[i] + s];
+    if (r != static_cast<std::uint32_t>(-1)) put(cursor.blocks[lane / 4], static_cast<int>(lane % 4), records_[r], track.components());
+  }
+  cursor.next = static_cast<std::size_t>(
+      std::upper_bound(records_.begin(), records_.end(), t, [](double x, const HotSegment& h) { return x < h.start; }) -
+      records_.begin());
+}
+
+void Clip::sample(double t, ClipCursor& cursor, std::span<float> out) const noexcept {
+  if (cursor.next == static_cast<std::size_t>(-1) || !(t >= cursor.last) || cursor.blocks.size() != block_components_.size() ||
+      cursor.tracks.size() != tracks_.size()) {
+    restart(t, cursor);
+  } else {
+    // Take every segment that has started by t, in time order (each lane keeps its latest).
+    const std::size_t end = records_.size();
+    std::size_t next = cursor.next;
+    while (next < end && records_[next].start <= t) {
+      const HotSegment& r = records_[next++];
+      const std::uint32_t lane = lane_of_track_[r.track];
+      put(cursor.blocks[lane / 4], static_cast<int>(lane % 4), r, r.components);
+    }
+    cursor.next = next;
+  }
+  cursor.last = t;
+  float* o = out.data();
+  const std::size_t blocks = block_components_.size();
+  for (std::size_t k = 0; k < blocks; ++k) {
+    const HotBlock& b = cursor.blocks[k];
+    bool hit[4];
+    for (int l = 0; l < 4; ++l) hit[l] = t >= b.start[l] && t < b.end[l];
+    const bool all = hit[0] && hit[1] && hit[2] && hit[3];
+    // The same arithmetic as Track::evaluate, so both paths give the same values. (Built from
+    // scalars, not loaded from a stack array: four narrow stores then a wide load stall.)
+    const F4 u = {static_cast<float>((t - b.start[0]) * b.inv_dt[0]), static_cast<float>((t - b.start[1]) * b.inv_dt[1]),
+                  static_cast<float>((t - b.start[2]) * b.inv_dt[2]), static_cast<float>((t - b.start[3]) * b.inv_dt[3])};
+    const F4 a = 1.0F - u;
+    const F4 one = {1.0F, 1.0F, 1.0F, 1.0F};
+    const U4 mc = load<U4>(b.cubic), ml = load<U4>(b.linear), mk = load<U4>(b.constant);
+    // Bernstein weights per lane: the cubic's, (1 - u, 0, 0, u) for a line, (1, 0, 0, 0) for a constant.
+    const F4 b0 = (F4)(((U4)(a * a * a) & mc) | ((U4)a & ml) | ((U4)one & mk));
+    const F4 b1 = (F4)((U4)(3.0F * a * a * u) & mc);
+    const F4 b2 = (F4)((U4)(3.0F * a * u * u) & mc);
+    const F4 b3 = (F4)(((U4)(u * u * u) & mc) | ((U4)u & ml));
+    const int comps = block_components_[k];
+    const std::uint32_t* lanes = &lane_track_[4 * k];
+    alignas(16) float r[4][4];
+    for (int c = 0; c < comps; ++c) {
+      const F4 v = b0 * load<F4>(b.p[c][0]) + b1 * load<F4>(b.p[c][1]) + b2 * load<F4>(b.p[c][2]) + b3 * load<F4>(b.p[c][3]);
+      std::memcpy(r[c], &v, sizeof v);
+    }
+    for (int l = 0; l < 4; ++l) {
+      const std::uint32_t track = lanes[l];
+      if (track == static_cast<std::uint32_t>(-1)) continue;
+      float* dst = o + offsets_[track];
+      if (all || hit[l]) {
+        for (int c = 0; c < comps; ++c) dst[c] = r[c][l];
+      } else {
+        tracks_[track].sample(t, cursor.tracks[track], std::span<float>(dst, static_cast<std::size_t>(comps)));
+      }
+    }
+  }
+  for (std::uint32_t track : unblocked_) {
+    tracks_[track].sample(t, cursor.tracks[track], std::span<float>(o + offsets_[track], offsets_[track + 1] - offsets_[track]));
   }
 }
 

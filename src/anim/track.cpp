@@ -157,6 +157,14 @@ Result<Track> Track::build(const RawTrack& raw) {
   track.color_space_ = raw.color_space;
   track.times_.resize(n);
   for (std::size_t k = 0; k < n; ++k) track.times_[k] = raw.keys[k].time;
+  if (n > 2) {
+    const double step = (track.times_.back() - track.times_.front()) / static_cast<double>(n - 1);
+    bool even = step > 0.0;
+    for (std::size_t k = 0; even && k < n; ++k) {
+      even = std::abs(track.times_[k] - (track.times_.front() + step * static_cast<double>(k))) <= 1e-6 * step;
+    }
+    if (even) track.inv_step_ = 1.0 / step;
+  }
   track.first_.assign(v.begin(), v.begin() + C);
   track.last_.assign(v.end() - C, v.end());
   const std::size_t segments = n - 1;
@@ -396,6 +404,25 @@ Result<Track> Track::build(const RawTrack& raw) {
   return track;
 }
 
+void Track::make_hot(std::uint32_t s, HotSegment& hot) const noexcept {
+  hot.start = 1.0;
+  hot.end = 0.0;
+  if (s + 1 >= times_.size() || components_ > 4 || normalise_ || ease_[s] != Ease::Linear || type_ == ValueType::Alpha ||
+      ((type_ == ValueType::Color3 || type_ == ValueType::Color4) && color_space_ != ColorSpace::Linear)) {
+    return;
+  }
+  const Kind k = kind_[s];
+  if (k != Kind::Constant && k != Kind::Linear && k != Kind::Cubic) return;
+  hot.segment = s;
+  hot.kind = k == Kind::Constant ? 1 : (k == Kind::Linear ? 2 : 3);
+  hot.components = static_cast<std::uint8_t>(components_);
+  hot.inv_dt = inv_dt_[s];
+  const float* p = &control_[static_cast<std::size_t>(s) * 4 * components_];
+  std::copy(p, p + 4 * components_, hot.p);
+  hot.start = times_[s];
+  hot.end = times_[s + 1];
+}
+
 std::array<float, 4> Track::segment_controls(std::size_t s, int c) const noexcept {
   const float* p = &control_[s * 4 * components_ + 4 * static_cast<std::size_t>(c)];
   return {p[0], p[1], p[2], p[3]};
@@ -489,8 +516,15 @@ void Track::sample_in_range(double t, std::uint32_t& s, float* out) const noexce
   // times_[s] <= t < times_[s + 1]; forward playback moves on by a segment or two.
   const std::uint32_t last = static_cast<std::uint32_t>(times_.size() - 2);
   if (s > last || t < times_[s]) {
-    s = static_cast<std::uint32_t>(std::upper_bound(times_.begin(), times_.end() - 1, t) - times_.begin());
-    s = s > 0 ? s - 1 : 0;
+    if (inv_step_ > 0.0) {
+      // Evenly spaced keys (baked clips, most glTF files): the segment by division, then a nudge.
+      const double x = (t - times_[0]) * inv_step_;
+      s = x <= 0.0 ? 0 : static_cast<std::uint32_t>(std::min(static_cast<double>(last), x));
+      while (s > 0 && t < times_[s]) --s;
+    } else {
+      s = static_cast<std::uint32_t>(std::upper_bound(times_.begin(), times_.end() - 1, t) - times_.begin());
+      s = s > 0 ? s - 1 : 0;
+    }
   }
   while (s < last && t >= times_[s + 1]) ++s;
   evaluate(s, t, out);

@@ -43,6 +43,37 @@ TEST(Clip, SamplesEveryTargetIntoOneBuffer) {
   EXPECT_EQ(clip.find("ball", "scale"), -1);
 }
 
+TEST(Clip, ForwardPlaybackGivesTheSameBitsAsASearch) {
+  // Cursors and the per-track segment cache are only a shortcut: every kind of segment, played
+  // forwards, backwards and by jumps, must sample exactly as a fresh search does.
+  RawClip raw{"mix", {}, {}};
+  const Interpolation modes[] = {Interpolation::Step, Interpolation::Linear, Interpolation::CatmullRom, Interpolation::Bezier};
+  for (int i = 0; i < 8; ++i) {
+    RawTrack track{i % 2 ? ValueType::Vec3 : ValueType::Rotation, 0, {}};
+    for (int k = 0; k < 20; ++k) {
+      std::vector<double> v = {std::sin(k + i), std::cos(k * 0.3), 0.5 * k - i};
+      if (track.type == ValueType::Rotation) v.push_back(1.5);
+      RawKey key = testing::key(0.1 * k + 0.01 * i, v, modes[(k + i) % 4]);
+      if (k % 5 == 0) key.easing = Ease::SineInOut;
+      track.keys.push_back(key);
+    }
+    track.after = i % 3 == 0 ? Extrapolation::Cycle : Extrapolation::Clamp;
+    raw.channels.push_back(channel("n" + std::to_string(i), "p", track));
+  }
+  const Clip clip = build_clip(raw);
+  ClipCursor cursor = clip.make_cursor();
+  std::vector<float> a(clip.value_count()), b(clip.value_count());
+  std::vector<double> times;
+  for (double t = -0.2; t < 3.0; t += 1.0 / 60) times.push_back(t);
+  for (double t = 3.0; t > -0.2; t -= 1.0 / 45) times.push_back(t);
+  for (int i = 0; i < 200; ++i) times.push_back(std::fmod(i * 0.7377, 3.2) - 0.1);
+  for (double t : times) {
+    clip.sample(t, cursor, a);
+    clip.sample(t, b);
+    ASSERT_EQ(a, b) << t;
+  }
+}
+
 TEST(Clip, NamesTheChannelOfABadTrack) {
   auto bad = Clip::build({"c", {channel("ball", "x", {ValueType::Float, 0, {key(0, {0})}}),
                                 channel("cube", "y", {ValueType::Float, 0, {key(1, {0}), key(0, {1})}})}, {}});

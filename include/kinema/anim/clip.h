@@ -41,9 +41,25 @@ struct RawClip {
   double duration = -1.0;  ///< Seconds; negative: the last key time of any track.
 };
 
-/// A cursor per track, for forward playback of one clip.
+/// The current segments of four tracks side by side (structure of arrays, ozz-animation's SoA
+/// layout), so that one SIMD instruction interpolates the same component of all four.
+struct HotBlock {
+  double start[4] = {1.0, 1.0, 1.0, 1.0};  ///< start > end: no segment (the lane takes the slow path).
+  double end[4] = {0.0, 0.0, 0.0, 0.0};
+  double inv_dt[4] = {0.0, 0.0, 0.0, 0.0};
+  alignas(16) std::uint32_t cubic[4] = {};     ///< All ones where the lane's segment is a cubic.
+  alignas(16) std::uint32_t linear[4] = {};    ///< All ones where it is a straight line.
+  alignas(16) std::uint32_t constant[4] = {};  ///< All ones where it is constant.
+  alignas(16) float p[4][4][4] = {};           ///< [component][Bernstein value][lane].
+};
+
+/// Where forward playback of one clip is: a cursor per track, the current segments of the tracks in
+/// blocks of four, and the position in the clip's time-ordered stream of segments.
 struct ClipCursor {
   std::vector<TrackCursor> tracks;
+  std::vector<HotBlock> blocks;
+  std::size_t next = static_cast<std::size_t>(-1);  ///< Next segment record to take; -1: not started.
+  double last = 0.0;                                ///< The previous sample time.
 };
 
 /// An immutable clip. Track i writes components(i) floats at offset(i) of the output buffer.
@@ -57,7 +73,7 @@ class Clip {
   /// Samples every track at time t, from the cursors of the previous call (forward playback).
   void sample(double t, ClipCursor& cursor, std::span<float> out) const noexcept;
 
-  [[nodiscard]] ClipCursor make_cursor() const { return ClipCursor{std::vector<TrackCursor>(tracks_.size())}; }
+  [[nodiscard]] ClipCursor make_cursor() const { return ClipCursor{}; }
   [[nodiscard]] const std::string& name() const noexcept { return name_; }
   [[nodiscard]] double duration() const noexcept { return duration_; }
   [[nodiscard]] std::size_t track_count() const noexcept { return tracks_.size(); }
@@ -78,6 +94,18 @@ class Clip {
   std::vector<Target> targets_;
   std::vector<std::size_t> offsets_;  // tracks + 1 entries
   std::vector<Marker> markers_;       // sorted by time
+  // Every plain segment of every blocked track as a HotSegment, ordered by start time (the layout of
+  // ozz-animation's runtime keys): forward playback takes the records it passes in one sequential
+  // sweep, so a track that enters a new segment costs a copy into its block lane, not a search.
+  std::vector<HotSegment> records_;
+  std::vector<std::size_t> record_base_;  // per track: its first entry in record_of_
+  std::vector<std::uint32_t> record_of_;  // per track and segment: index in records_, or -1
+  std::vector<std::uint32_t> lane_track_;     // per block lane: the track, or -1 for padding
+  std::vector<std::uint8_t> block_components_;  // per block
+  std::vector<std::uint32_t> lane_of_track_;  // per track: its block lane, or -1
+  std::vector<std::uint32_t> unblocked_;      // tracks always sampled one by one
+
+  void restart(double t, ClipCursor& cursor) const noexcept;
 };
 
 }  // namespace kinema::anim

@@ -118,6 +118,22 @@ struct TrackCursor {
   std::uint32_t segment = 0;
 };
 
+/// A copy of the segment that forward playback is in, kept by ClipCursor in one contiguous array
+/// so that sampling a clip reads 96 bytes per track from a hot, sequential buffer instead of chasing
+/// each track's key arrays (ozz-animation keeps the same kind of per-track cache in its sampling
+/// context). Only plain segments qualify: Constant, Linear or Cubic, no easing, at most 4
+/// components, nothing to do after interpolation.
+struct HotSegment {
+  double start = 1.0;  ///< Segment start time; start > end marks an empty record.
+  double end = 0.0;    ///< Segment end time (exclusive).
+  double inv_dt = 0.0;
+  std::uint32_t track = 0;    ///< Which track of the clip.
+  std::uint32_t segment = 0;  ///< Which segment of the track.
+  std::uint8_t kind = 0;      ///< 1 Constant, 2 Linear, 3 Cubic.
+  std::uint8_t components = 0;
+  float p[16] = {};  ///< 4 Bernstein values per component.
+};
+
 /// An immutable, compiled track. Sampling is a pure function of the track and the time, allocates
 /// nothing and is thread-safe; `out` must hold components() floats.
 class Track {
@@ -156,6 +172,9 @@ class Track {
   /// ends at [0] and [3]; Constant: [0]), in the interpolation space.
   [[nodiscard]] std::array<float, 4> segment_controls(std::size_t s, int c) const noexcept;
 
+  /// Fills `hot` with segment s, or marks it empty when the segment does not qualify.
+  void make_hot(std::uint32_t s, HotSegment& hot) const noexcept;
+
   Track() = default;
 
  private:
@@ -174,6 +193,7 @@ class Track {
   // Times stay double: a key at 0.6 s must be hit by t = 0.6, which a float key (0.6000000238) is not.
   std::vector<double> times_;     // key times, s
   std::vector<double> inv_dt_;    // per segment, 1 / duration (0 for zero-length)
+  double inv_step_ = 0.0;         // keys evenly spaced: 1 / spacing, for an O(1) seek; else 0
   std::vector<Kind> kind_;        // per segment
   std::vector<Ease> ease_;        // per segment
   std::vector<float> control_;    // per segment and component: 4 Bernstein values (Linear: p0, p3)
