@@ -66,7 +66,7 @@ else
   echo "the sanitizer build failed"
   failed=$((failed + 1))
 fi
-node_suite "binding tests (node)" tests/bindings.test.mjs
+node_suite "binding tests (node)" tests/bindings.test.mjs tests/anim-bindings.test.mjs
 node_suite "browser tests (headless Chromium)" tests/browser.test.mjs
 rm -f "$log"
 

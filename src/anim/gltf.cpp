@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <set>
 #include <sstream>
 
@@ -494,7 +495,9 @@ SamplerData export_track(const Track& track, double fps) {
     }
     return out;
   }
-  // Bake: every key time plus a grid at fps, LINEAR between.
+  // Bake: every key time plus a grid at fps, LINEAR between, and more samples wherever the line
+  // between two samples misses the track's middle value by more than 1e-4 of its range (an elastic
+  // ease, say), up to 64 extra samples per grid step.
   out.interpolation = "LINEAR";
   std::vector<double> grid;
   const double t0 = times.front(), t1 = times.back();
@@ -503,7 +506,34 @@ SamplerData export_track(const Track& track, double fps) {
   for (double t : times) grid.push_back(t);
   std::sort(grid.begin(), grid.end());
   grid.erase(std::unique(grid.begin(), grid.end(), [](double a, double b) { return std::abs(a - b) < 1e-6; }), grid.end());
+  std::vector<float> a(static_cast<std::size_t>(C)), b(a), m(a);
+  float lo = 1e30F, hi = -1e30F;
   for (double t : grid) {
+    track.sample(t, a);
+    for (float x : a) {
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+    }
+  }
+  const double tol = 1e-4 * std::max(1.0, static_cast<double>(hi - lo));
+  std::vector<double> fine;
+  const std::function<void(double, double, int)> refine = [&](double ta, double tb, int depth) {
+    track.sample(ta, a);
+    track.sample(tb, b);
+    track.sample(0.5 * (ta + tb), m);
+    double err = 0.0;
+    for (int c = 0; c < C; ++c) err = std::max(err, std::abs(0.5 * (a[c] + b[c]) - m[c]));
+    if (err > tol && depth < 6) {
+      refine(ta, 0.5 * (ta + tb), depth + 1);
+      fine.push_back(0.5 * (ta + tb));
+      refine(0.5 * (ta + tb), tb, depth + 1);
+    }
+  };
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    fine.push_back(grid[i]);
+    if (i + 1 < grid.size()) refine(grid[i], grid[i + 1], 0);
+  }
+  for (double t : fine) {
     track.sample(t, value);
     out.input.push_back(static_cast<float>(t));
     out.output.insert(out.output.end(), value.begin(), value.end());

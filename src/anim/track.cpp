@@ -535,6 +535,11 @@ void Track::sample_extrapolated(double t, std::uint32_t& s, float* out) const no
   const double t0 = times_.front();
   const double t1 = times_.back();
   const bool before = t < t0;
+  if (t == t1) {
+    // Exactly on the last key: its value, whatever comes after (a clip played once ends on it).
+    std::copy(last_.begin(), last_.end(), out);
+    return;
+  }
   Extrapolation mode = before ? before_ : after_;
   if (type_ == ValueType::Rotation) {
     if (mode == Extrapolation::Linear) mode = Extrapolation::Clamp;

@@ -319,6 +319,7 @@ TEST(Track, ExtrapolatesByEachRule) {
   EXPECT_NEAR(at1(linear, 0.5), -1.0, 1e-6);  // slope 2 before
   EXPECT_NEAR(at1(linear, 4.0), 4.0, 1e-6);   // slope 1 after
   const Track cycle = make(Extrapolation::Cycle, Extrapolation::Cycle);
+  EXPECT_EQ(at1(cycle, 3.0), 3.0F);  // on the last key: its value, not the first key's
   EXPECT_NEAR(at1(cycle, 3.5), at1(cycle, 1.5), 1e-6);
   EXPECT_NEAR(at1(cycle, 0.5), at1(cycle, 2.5), 1e-6);
   const Track offset = make(Extrapolation::CycleWithOffset, Extrapolation::CycleWithOffset);
