@@ -22,9 +22,11 @@ export default defineConfig({
       input: {
         index: resolve(import.meta.dirname, 'index.html'),
         curves: resolve(import.meta.dirname, 'curves.html'),
+        animation: resolve(import.meta.dirname, 'animation.html'),
       },
     },
   },
-  server: { host: '127.0.0.1', port: 8080, strictPort: true, headers: isolation },
+  // The example clips live in ../scenes/clips (the same files the CLI and tests read).
+  server: { host: '127.0.0.1', port: 8080, strictPort: true, headers: isolation, fs: { allow: ['..'] } },
   preview: { host: '127.0.0.1', port: 8080, strictPort: true, headers: isolation },
 });

@@ -51,7 +51,69 @@ export interface Curve2 extends EmbindObject {
   joints(): Float64Array;
 }
 
+/** One editable key-frame clip (Kinema's JSON clip format) and its compiled runtime form. Edits
+ *  return '' or an error message (and then change nothing). */
+export interface AnimClip extends EmbindObject {
+  load(json: string): string;
+  toJson(): string;
+  name(): string;
+  duration(): number;
+  trackCount(): number;
+  trackNode(i: number): string;
+  trackNodeIndex(i: number): number;
+  trackProperty(i: number): string;
+  trackType(i: number): string;
+  trackComponents(i: number): number;
+  /** Where track i's values start in sample()'s array. */
+  trackOffset(i: number): number;
+  valueCount(): number;
+  keyCount(i: number): number;
+  /** Every target at time t (forward playback uses cursors). */
+  sample(t: number): Float32Array;
+  /** n values of component c of track i over [t0, t1]. */
+  curve(i: number, c: number, t0: number, t1: number, n: number): Float32Array;
+  /** Per key: time, then the components. */
+  keys(i: number): Float64Array;
+  /** Per key of component c: left handle (time, value), right handle (time, value). */
+  handles(i: number, c: number): Float64Array;
+  keyInterpolation(i: number, k: number): string;
+  keyEasing(i: number, k: number): string;
+  keyHandleType(i: number, k: number, side: number): string;
+  setKey(i: number, k: number, time: number, c: number, value: number): string;
+  setInterpolation(i: number, k: number, name: string): string;
+  setEasing(i: number, k: number, name: string): string;
+  setHandleType(i: number, k: number, side: number, name: string): string;
+  setHandle(i: number, k: number, c: number, side: number, time: number, value: number): string;
+  addKey(i: number, t: number): string;
+  removeKey(i: number, k: number): string;
+  setExtrapolation(i: number, before: string, after: string): string;
+  markerCount(): number;
+  markerTime(m: number): number;
+  markerName(m: number): string;
+  /** The clip as a binary glTF (.glb). */
+  gltf(): Uint8Array;
+}
+
+/** A glTF file's animations, each available as a clip in Kinema's JSON format. */
+export interface AnimGltf extends EmbindObject {
+  addFile(uri: string, bytes: Uint8Array): void;
+  load(name: string, bytes: Uint8Array): string;
+  clipCount(): number;
+  clipName(i: number): string;
+  clipJson(i: number): string;
+  nodeCount(): number;
+  warnings(): string;
+}
+
 export interface KinemaModule {
+  AnimClip: new () => AnimClip;
+  AnimGltf: new () => AnimGltf;
+  /** three.js's Quaternion.setFromEuler: [x, y, z, w]. */
+  quatFromEuler(x: number, y: number, z: number, order: string): number[];
+  /** An easing preset by name ('quadInOut', 'cssEase', ...) at x in [0, 1]; -1 for an unknown name. */
+  ease(name: string, x: number): number;
+  /** CSS steps(n, position) with position 0 jump-start, 1 jump-end, 2 jump-none, 3 jump-both. */
+  cssSteps(x: number, n: number, position: number): number;
   Curve2: new () => Curve2;
   sampleHash(): string;
   /** The Hermite basis functions [h00, h10, h01, h11] at s in [0, 1]. */

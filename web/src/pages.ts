@@ -14,4 +14,10 @@ export const pages: StudioPage[] = [
     summary:
       'Drag the control points of a Bezier, Hermite, Catmull-Rom or B-spline curve; see its control polygon, tangents, basis functions, the continuity at each joint, and a ball travelling at parameter or constant speed.',
   },
+  {
+    href: 'animation.html',
+    title: 'Key-frame animation',
+    summary:
+      'A graph editor and dope sheet over a clip: drag keys and Bezier handles, switch each segment between step, linear, Bezier, Hermite, Catmull-Rom and cubic spline, pick an easing, and watch an object animated in position, rotation, scale, colour and alpha; open a glTF file and play its animations; save and load clips as JSON, export glTF.',
+  },
 ];

@@ -71,7 +71,7 @@ async function open(url) {
   page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
   page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()}`));
   page.on('request', (r) => {
-    if (!r.url().startsWith(base) && !r.url().startsWith('data:')) problems.push(`request to another origin: ${r.url()}`);
+    if (!r.url().startsWith(base) && !r.url().startsWith(`blob:${base}`) && !r.url().startsWith('data:')) problems.push(`request to another origin: ${r.url()}`);
   });
   await page.goto(`${base}/${url}`);
   await page.waitForFunction(() => window.__studio?.ready === true, null, { timeout: 30000 });
@@ -124,6 +124,112 @@ test('every curve type draws, with its joints listed', async () => {
     await page.waitForTimeout(100);
     await page.screenshot({ path: path.join(shots, `curves-${type}.png`) });
   }
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('the animation page animates its object, and an edited key changes the curve and the object', async () => {
+  const { page, problems } = await open('animation.html?autoplay=0&clip=lecture');
+  // The lecture's ball at t = 0.6 with linear keys: (2.6, 1.6) (the lecture prints 2.4 for y, an
+  // arithmetic slip; see docs/curves.md).
+  const before = await page.evaluate(() => ({ ball: window.__studio.objectState('ball'), curve: window.__studio.curve(0, 1) }));
+  assert.ok(Math.abs(before.ball.position[0] - 2.6) < 1e-6 && Math.abs(before.ball.position[1] - 1.6) < 1e-6,
+    `the ball is at ${before.ball.position}`);
+  // Drag the second key's y (track 0, key 1, component 1) up in the graph editor.
+  const [x, y] = await page.evaluate(() => window.__studio.keyPixel(0, 1, 1));
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.move(x, y - 50, { steps: 5 });
+  await page.mouse.up();
+  await page.waitForTimeout(100);
+  const after = await page.evaluate(() => ({ ball: window.__studio.objectState('ball'), curve: window.__studio.curve(0, 1),
+    key: Array.from(window.__studio.clip.keys(0)) }));
+  assert.ok(after.key[5] > 0.2, `the key's y went up to ${after.key[5]}`);
+  assert.ok(Math.abs(after.key[0 + 4] - 1) < 0.02, `the key stayed near t = 1 (${after.key[4]})`);
+  const moved = after.curve.reduce((m, v, i) => Math.max(m, Math.abs(v - before.curve[i])), 0);
+  assert.ok(moved > 0.2, `the curve moved by ${moved}`);
+  assert.ok(after.ball.position[1] > before.ball.position[1] + 0.1, `the ball rose from ${before.ball.position[1]} to ${after.ball.position[1]}`);
+  // The segment's interpolation through the side panel: linear -> bezier changes the curve.
+  await page.evaluate(() => { window.__studio.state.key = 0; });
+  const control = (name) => page.locator('.lil-controller').filter({ has: page.locator('.lil-name', { hasText: new RegExp(`^${name}$`) }) }).locator('select');
+  await control('to next key').selectOption('bezier');
+  await control('easing').selectOption('quadInOut');
+  const curved = await page.evaluate(() => ({ interp: window.__studio.clip.keyInterpolation(0, 0), ease: window.__studio.clip.keyEasing(0, 0),
+    curve: window.__studio.curve(0, 1) }));
+  assert.equal(curved.interp, 'bezier');
+  assert.equal(curved.ease, 'quadInOut');
+  assert.ok(curved.curve.some((v, i) => Math.abs(v - after.curve[i]) > 1e-3), 'the curve changed with the interpolation');
+  await page.screenshot({ path: path.join(shots, 'animation-lecture.png') });
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('the bouncing ball animates position, rotation, scale, colour and alpha together', async () => {
+  const { page, problems } = await open('animation.html?autoplay=0');
+  const at = async (t) => page.evaluate((time) => {
+    window.__studio.state.time = time;
+    return new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve(window.__studio.objectState('ball')))));
+  }, t);
+  const a = await at(0.3);
+  const b = await at(1.0);
+  for (const key of ['position', 'quaternion', 'scale', 'color']) {
+    assert.ok(a[key].some((v, i) => Math.abs(v - b[key][i]) > 1e-3), `${key} changes between 0.3 s and 1 s`);
+  }
+  assert.ok(Math.abs(a.opacity - b.opacity) > 1e-3, 'alpha changes');
+  await page.screenshot({ path: path.join(shots, 'animation-bouncing-ball.png') });
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('a glTF file opened by the file picker plays as three.js samples it', async () => {
+  const dir = path.resolve(webRoot, '../../shared/data/gltf/AnimatedCube');
+  assert.ok(fs.existsSync(dir), `${dir} is missing: these tests need ../shared/data beside the checkout`);
+  const { page, problems } = await open('animation.html?autoplay=0');
+  await page.setInputFiles('#open-gltf', [path.join(dir, 'AnimatedCube.gltf'), path.join(dir, 'AnimatedCube.bin')]);
+  await page.waitForFunction(() => window.__studio.gltfNodeCount() > 0, null, { timeout: 20000 });
+  const ref = JSON.parse(fs.readFileSync(path.join(dir, 'reference_samples.json'), 'utf8'));
+  for (const i of [3, 7, 12]) {
+    const t = ref.times[i];
+    const q = await page.evaluate((time) => {
+      window.__studio.state.playing = false;
+      window.__studio.state.time = time;
+      return new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve(window.__studio.objectState('AnimatedCube').quaternion))));
+    }, t);
+    const expected = ref.nodes[0].samples[i].rotation;
+    const sign = q.reduce((s, v, c) => s + v * expected[c], 0) < 0 ? -1 : 1;
+    q.forEach((v, c) => assert.ok(Math.abs(sign * v - expected[c]) < 1e-5, `rotation[${c}] at ${t}: ${v} vs ${expected[c]}`));
+  }
+  assert.match(await page.textContent('#error'), /not given \(textures\?\)/);  // the sample ships without its texture
+  await page.screenshot({ path: path.join(shots, 'animation-gltf.png') });
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('CSS easing and steps() agree with Chromium\'s own CSS animations', async () => {
+  const { page, problems } = await open('animation.html?autoplay=0');
+  const worst = await page.evaluate(() => {
+    const k = window.__studio.engine;
+    const el = document.createElement('div');
+    document.body.appendChild(el);
+    let worstDiff = 0;
+    const cases = [['ease', (x) => k.ease('cssEase', x)], ['ease-in', (x) => k.ease('cssEaseIn', x)], ['ease-out', (x) => k.ease('cssEaseOut', x)],
+      ['ease-in-out', (x) => k.ease('cssEaseInOut', x)], ['steps(4, jump-start)', (x) => k.cssSteps(x, 4, 0)],
+      ['steps(4, jump-end)', (x) => k.cssSteps(x, 4, 1)], ['steps(5, jump-none)', (x) => k.cssSteps(x, 5, 2)],
+      ['steps(3, jump-both)', (x) => k.cssSteps(x, 3, 3)]];
+    for (const [easing, mine] of cases) {
+      const anim = el.animate([{ opacity: 0 }, { opacity: 1 }], { duration: 1000, easing, fill: 'both' });
+      anim.pause();
+      for (let i = 1; i < 40; i++) {
+        const x = i / 40 + 0.0031;  // off the step boundaries
+        anim.currentTime = x * 1000;
+        const theirs = Number(getComputedStyle(el).opacity);
+        worstDiff = Math.max(worstDiff, Math.abs(theirs - mine(x)));
+      }
+      anim.cancel();
+    }
+    return worstDiff;
+  });
+  assert.ok(worst < 1e-4, `Kinema's CSS easing differs from Chromium's by ${worst}`);
   assert.deepEqual(problems, []);
   await page.close();
 });
