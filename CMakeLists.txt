@@ -17,6 +17,7 @@ option(KINEMA_BUILD_APPS "Build the kinema command-line tool (native only)" ON)
 option(KINEMA_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
 option(KINEMA_BUILD_WEB "Build the embind module for the browser studio (wasm only)" ON)
 option(KINEMA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(KINEMA_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(KINEMA_WASM_SIMD "Let the wasm build use 128-bit SIMD (without the SLP vectoriser, see docs/build.md)" ON)
 set(KINEMA_WASM_BUILD_DIR "" CACHE PATH "A wasm build folder whose results the native tests compare with")
 
@@ -36,6 +37,10 @@ endif()
 
 if(KINEMA_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+if(KINEMA_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(KINEMA_BUILD_WEB AND EMSCRIPTEN)

@@ -17,6 +17,11 @@ if(KINEMA_SANITIZE)
   target_link_options(kinema_settings INTERFACE -fsanitize=address,undefined)
 endif()
 
+if(KINEMA_FUZZ)
+  # Coverage for libFuzzer in every library; the fuzz targets link the fuzzer's main.
+  target_compile_options(kinema_settings INTERFACE -fsanitize=fuzzer-no-link)
+endif()
+
 if(EMSCRIPTEN)
   # Native wasm exception handling (zero cost when nothing throws), for every target, GoogleTest
   # included: Result<T> is the error path, but the task system and the tests rely on exceptions.

@@ -3,8 +3,8 @@
 # SPDX-FileCopyrightText: Kinema contributors
 # Every test there is: installs what is missing, builds, then runs the C++ unit tests natively, under
 # AddressSanitizer and UndefinedBehaviorSanitizer, and compiled to wasm under node; the command-line
-# tests and the native/wasm identity test; the binding tests in node; and the browser tests in
-# headless Chromium. Ends with one summary line, "summary: N passed, N failed".
+# tests and the native/wasm identity test; a libFuzzer run over the file readers; the binding tests
+# in node; and the browser tests in headless Chromium. Ends with one summary line, "summary: N passed, N failed".
 set -uo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh || exit 1
@@ -64,6 +64,15 @@ if cmake --preset sanitize >/dev/null && cmake --build --preset sanitize >"$log"
 else
   tail -n 30 "$log"
   echo "the sanitizer build failed"
+  failed=$((failed + 1))
+fi
+echo "== fuzzing the glTF and JSON clip readers (libFuzzer, 30 s)"
+if bash scripts/fuzz.sh 30 >"$log" 2>&1; then
+  grep -E "Done [0-9]+ runs" "$log" || true
+  passed=$((passed + 1))
+else
+  tail -n 40 "$log"
+  echo "the fuzzer found a crash (input left in build/fuzz/)"
   failed=$((failed + 1))
 fi
 node_suite "binding tests (node)" tests/bindings.test.mjs tests/anim-bindings.test.mjs

@@ -47,7 +47,8 @@ kinema_add_test_suite(kinema_anim_tests
   DEPENDS kinema::anim)
 # The glTF reference samples live in ../shared/data beside the checkout (never copied in).
 set(KINEMA_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "The shared test data (glTF, BVH)")
-target_compile_definitions(kinema_anim_tests PRIVATE KINEMA_SHARED_DATA_DIR="${KINEMA_SHARED_DATA_DIR}")
+target_compile_definitions(kinema_anim_tests PRIVATE KINEMA_SHARED_DATA_DIR="${KINEMA_SHARED_DATA_DIR}"
+                                                   KINEMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Compares `kinema sample` output with a three.js reference file (used by the command-line tests).
 if(NOT EMSCRIPTEN)

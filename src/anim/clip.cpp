@@ -115,6 +115,12 @@ V load(const T* p) noexcept {
 
 constexpr std::uint32_t kAll = 0xffffffffu;
 
+// slerp_sin (track.h) on four lanes, the same operations.
+F4 slerp_sin4(F4 x) noexcept {
+  const F4 x2 = x * x;
+  return x * (1.0F + x2 * (-1.0F / 6.0F + x2 * (1.0F / 120.0F + x2 * (-1.0F / 5040.0F + x2 * (1.0F / 362880.0F + x2 * (-1.0F / 39916800.0F))))));
+}
+
 void put(HotBlock& block, int lane, const HotSegment& h, int comps) noexcept {
   block.start[lane] = h.start;
   block.end[lane] = h.end;
@@ -122,6 +128,10 @@ void put(HotBlock& block, int lane, const HotSegment& h, int comps) noexcept {
   block.cubic[lane] = h.kind == 3 ? kAll : 0u;
   block.linear[lane] = h.kind == 2 ? kAll : 0u;
   block.constant[lane] = h.kind == 1 ? kAll : 0u;
+  block.slerp[lane] = h.kind == 4 ? kAll : 0u;
+  block.omega[lane] = h.omega;
+  block.inv_sin[lane] = h.inv_sin;
+  block.normalise[lane] = h.normalise != 0;
   for (int c = 0; c < comps; ++c)
     for (int j = 0; j < 4; ++j) block.p[c][j][lane] = h.p[4 * c + j];
 }
@@ -175,18 +185,35 @@ void Clip::sample(double t, ClipCursor& cursor, std::span<float> out) const noex
                   static_cast<float>((t - b.start[2]) * b.inv_dt[2]), static_cast<float>((t - b.start[3]) * b.inv_dt[3])};
     const F4 a = 1.0F - u;
     const F4 one = {1.0F, 1.0F, 1.0F, 1.0F};
-    const U4 mc = load<U4>(b.cubic), ml = load<U4>(b.linear), mk = load<U4>(b.constant);
-    // Bernstein weights per lane: the cubic's, (1 - u, 0, 0, u) for a line, (1, 0, 0, 0) for a constant.
-    const F4 b0 = (F4)(((U4)(a * a * a) & mc) | ((U4)a & ml) | ((U4)one & mk));
+    const U4 mc = load<U4>(b.cubic), ml = load<U4>(b.linear), mk = load<U4>(b.constant), ms = load<U4>(b.slerp);
+    // Weights per lane: the cubic's Bernstein weights, (1 - u, 0, 0, u) for a line, (1, 0, 0, 0) for
+    // a constant, (sin((1 - u) w) / sin w, 0, 0, sin(u w) / sin w) for a slerp.
+    F4 s0 = {0.0F, 0.0F, 0.0F, 0.0F}, s1 = s0;
+    if (b.slerp[0] | b.slerp[1] | b.slerp[2] | b.slerp[3]) {
+      const F4 om = load<F4>(b.omega), isn = load<F4>(b.inv_sin);
+      s0 = slerp_sin4(a * om) * isn;
+      s1 = slerp_sin4(u * om) * isn;
+    }
+    const F4 b0 = (F4)(((U4)(a * a * a) & mc) | ((U4)a & ml) | ((U4)one & mk) | ((U4)s0 & ms));
     const F4 b1 = (F4)((U4)(3.0F * a * a * u) & mc);
     const F4 b2 = (F4)((U4)(3.0F * a * u * u) & mc);
-    const F4 b3 = (F4)(((U4)(u * u * u) & mc) | ((U4)u & ml));
+    const F4 b3 = (F4)(((U4)(u * u * u) & mc) | ((U4)u & ml) | ((U4)s1 & ms));
     const int comps = block_components_[k];
     const std::uint32_t* lanes = &lane_track_[4 * k];
     alignas(16) float r[4][4];
     for (int c = 0; c < comps; ++c) {
       const F4 v = b0 * load<F4>(b.p[c][0]) + b1 * load<F4>(b.p[c][1]) + b2 * load<F4>(b.p[c][2]) + b3 * load<F4>(b.p[c][3]);
       std::memcpy(r[c], &v, sizeof v);
+    }
+    if (comps == 4 && (b.normalise[0] | b.normalise[1] | b.normalise[2] | b.normalise[3])) {
+      // As Track::finish: one normalisation, in the same order of operations.
+      for (int l = 0; l < 4; ++l) {
+        if (!b.normalise[l]) continue;
+        const float len = std::sqrt(((r[0][l] * r[0][l] + r[1][l] * r[1][l]) + r[2][l] * r[2][l]) + r[3][l] * r[3][l]);
+        if (len > 0.0F) {
+          for (int c = 0; c < 4; ++c) r[c][l] /= len;
+        }
+      }
     }
     for (int l = 0; l < 4; ++l) {
       const std::uint32_t track = lanes[l];

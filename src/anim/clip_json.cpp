@@ -282,16 +282,13 @@ Result<RawClip> clip_from_json(const json& j) {
 }
 
 Result<RawClip> clip_from_json_text(std::string_view text) {
-  json j = json::parse(text.begin(), text.end(), nullptr, false);
-  if (j.is_discarded()) {
-    // Parse again with exceptions on, for the byte position of the error.
-    try {
-      const json again = json::parse(text.begin(), text.end());
-      (void)again;
-    } catch (const json::parse_error& e) {
-      return fail(std::string("not valid JSON: ") + e.what());
-    }
-    return fail("not valid JSON");
+  json j;
+  try {
+    // With exceptions: nlohmann's non-throwing parse still throws out_of_range on a number that
+    // overflows a double (found by the fuzzer: "9999E99999...").
+    j = json::parse(text.begin(), text.end());
+  } catch (const json::exception& e) {
+    return fail(std::string("not valid JSON: ") + e.what());
   }
   return clip_from_json(j);
 }

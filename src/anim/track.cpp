@@ -304,11 +304,12 @@ Result<Track> Track::build(const RawTrack& raw) {
           if (track.slerp_.empty()) track.slerp_.assign(segments * 2, 0.0F);
           track.slerp_[2 * s] = static_cast<float>(omega);
           track.slerp_[2 * s + 1] = omega > 1e-6 ? static_cast<float>(1.0 / std::sin(omega)) : 0.0F;
+          // The Bernstein layout of a line (q0 at [4c], q1 at [4c + 3]), weighted by sines instead.
           const auto a = to_xyzw(q0);
           const auto b = to_xyzw(q1);
           for (int c = 0; c < 4; ++c) {
-            p[c] = static_cast<float>(a[c]);
-            p[4 + c] = static_cast<float>(b[c]);
+            p[4 * c] = static_cast<float>(a[c]);
+            p[4 * c + 3] = static_cast<float>(b[c]);
           }
         } else {
           track.kind_[s] = Kind::Linear;
@@ -370,7 +371,8 @@ Result<Track> Track::build(const RawTrack& raw) {
         break;
       }
     }
-    if (raw.type == ValueType::Rotation && track.kind_[s] != Kind::Slerp && track.kind_[s] != Kind::Constant) {
+    // Rotations leave interpolation unit-length after one normalisation (slerp's in float too).
+    if (raw.type == ValueType::Rotation && track.kind_[s] != Kind::Constant) {
       track.normalise_ = true;
     }
   }
@@ -407,14 +409,19 @@ Result<Track> Track::build(const RawTrack& raw) {
 void Track::make_hot(std::uint32_t s, HotSegment& hot) const noexcept {
   hot.start = 1.0;
   hot.end = 0.0;
-  if (s + 1 >= times_.size() || components_ > 4 || normalise_ || ease_[s] != Ease::Linear || type_ == ValueType::Alpha ||
+  if (s + 1 >= times_.size() || components_ > 4 || ease_[s] != Ease::Linear || type_ == ValueType::Alpha ||
       ((type_ == ValueType::Color3 || type_ == ValueType::Color4) && color_space_ != ColorSpace::Linear)) {
     return;
   }
   const Kind k = kind_[s];
-  if (k != Kind::Constant && k != Kind::Linear && k != Kind::Cubic) return;
+  if (k == Kind::Curved) return;
   hot.segment = s;
-  hot.kind = k == Kind::Constant ? 1 : (k == Kind::Linear ? 2 : 3);
+  hot.kind = k == Kind::Constant ? 1 : (k == Kind::Linear ? 2 : (k == Kind::Cubic ? 3 : 4));
+  hot.normalise = normalise_ ? 1 : 0;
+  hot.omega = k == Kind::Slerp ? slerp_[2 * s] : 0.0F;
+  hot.inv_sin = k == Kind::Slerp ? slerp_[2 * s + 1] : 0.0F;
+  // A slerp over a tiny arc is the normalised line (the same weights 1 - u, u).
+  if (k == Kind::Slerp && hot.inv_sin == 0.0F) hot.kind = 2;
   hot.components = static_cast<std::uint8_t>(components_);
   hot.inv_dt = inv_dt_[s];
   const float* p = &control_[static_cast<std::size_t>(s) * 4 * components_];
@@ -471,22 +478,14 @@ void Track::evaluate(std::uint32_t s, double t, float* out) const noexcept {
       return;
     }
     case Kind::Slerp: {
-      const double omega = slerp_[2 * s];
-      double w0 = 1.0 - ud;
-      double w1 = ud;
-      if (slerp_[2 * s + 1] != 0.0F) {
-        const double inv_sin = 1.0 / std::sin(omega);
-        w0 = std::sin((1.0 - ud) * omega) * inv_sin;
-        w1 = std::sin(ud * omega) * inv_sin;
-      }
-      double q[4];
-      double len2 = 0.0;
-      for (int c = 0; c < 4; ++c) {
-        q[c] = w0 * p[c] + w1 * p[4 + c];
-        len2 += q[c] * q[c];
-      }
-      const double inv = 1.0 / std::sqrt(len2);
-      for (int c = 0; c < 4; ++c) out[c] = static_cast<float>(q[c] * inv);
+      // Sines by slerp_sin, in float: the same operations as the SIMD path of Clip::sample.
+      const float omega = slerp_[2 * s];
+      const float inv_sin = slerp_[2 * s + 1];
+      const float a = 1.0F - u;
+      const float b0 = inv_sin != 0.0F ? slerp_sin(a * omega) * inv_sin : a;
+      const float b3 = inv_sin != 0.0F ? slerp_sin(u * omega) * inv_sin : u;
+      const float zero = 0.0F;
+      for (int c = 0; c < 4; ++c) out[c] = b0 * p[4 * c] + zero * p[4 * c + 1] + zero * p[4 * c + 2] + b3 * p[4 * c + 3];
       return;
     }
   }
@@ -494,7 +493,7 @@ void Track::evaluate(std::uint32_t s, double t, float* out) const noexcept {
 
 void Track::finish(float* out) const noexcept {
   if (normalise_) {
-    const float len = std::sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2] + out[3] * out[3]);
+    const float len = std::sqrt(((out[0] * out[0] + out[1] * out[1]) + out[2] * out[2]) + out[3] * out[3]);
     if (len > 0.0F) {
       for (int c = 0; c < 4; ++c) out[c] /= len;
     }

@@ -80,6 +80,8 @@ TEST(ClipJson, NamesTheJsonPathOfABadField) {
   EXPECT_EQ(error(R"({"tracks": [{"node": "a", "property": "x", "type": "float", "keyz": []}]})"), "tracks[0].keyz: not a field of this object (a misspelling?)");
   EXPECT_EQ(error(R"({"tracks": [{"node": "a", "property": "x", "type": "float", "keys": [{"time": 0}]}]})").rfind("tracks[0].keys[0]: give exactly one", 0), 0u);
   EXPECT_EQ(error(R"({"tracks": [}]})").rfind("not valid JSON", 0), 0u);
+  // A number too large for a double (the fuzzer's first find: it used to throw through the reader).
+  EXPECT_EQ(error(R"({"tracks": [], "duration": 9999E99999999999999999999})").rfind("not valid JSON", 0), 0u);
   EXPECT_EQ(error(R"({"name": "x"})"), "tracks: missing (a clip is a list of tracks)");
   EXPECT_EQ(error(R"({"format": "other", "tracks": []})"), "format: expected \"kinema-clip\", found \"other\"");
 }
@@ -98,6 +100,38 @@ TEST(ClipJson, ReadsAndWritesFilesNamingThePath) {
   auto bad = read_clip_file(path);
   ASSERT_FALSE(bad);
   EXPECT_EQ(bad.error().message, path + ": tracks: expected an array, found 3");
+}
+
+// The schema in docs/ lists exactly the names the reader takes, so that it cannot drift.
+TEST(ClipJson, SchemaListsTheNamesTheReaderTakes) {
+  std::ifstream in(KINEMA_SOURCE_DIR "/docs/schema/clip.schema.json");
+  const auto schema = nlohmann::json::parse(in, nullptr, false);
+  ASSERT_FALSE(schema.is_discarded()) << "docs/schema/clip.schema.json does not parse";
+  const auto& defs = schema["$defs"];
+  const auto names = [](const nlohmann::json& j) { return j.get<std::vector<std::string>>(); };
+  std::vector<std::string> easing, interpolation, handle, extrapolation, type, space, order;
+  for (int i = 0; i < static_cast<int>(Ease::Count); ++i) easing.push_back(to_string(static_cast<Ease>(i)));
+  for (int i = 0; i <= static_cast<int>(Interpolation::CubicSpline); ++i) interpolation.push_back(to_string(static_cast<Interpolation>(i)));
+  for (int i = 0; i <= static_cast<int>(HandleType::AutoClamped); ++i) handle.push_back(to_string(static_cast<HandleType>(i)));
+  for (int i = 0; i <= static_cast<int>(Extrapolation::PingPong); ++i) extrapolation.push_back(to_string(static_cast<Extrapolation>(i)));
+  for (int i = 0; i <= static_cast<int>(ValueType::Weights); ++i) type.push_back(to_string(static_cast<ValueType>(i)));
+  for (int i = 0; i <= static_cast<int>(ColorSpace::Oklab); ++i) space.push_back(to_string(static_cast<ColorSpace>(i)));
+  for (int i = 0; i <= static_cast<int>(EulerOrder::XZY); ++i) order.push_back(to_string(static_cast<EulerOrder>(i)));
+  EXPECT_EQ(names(defs["easing"]["enum"]), easing);
+  EXPECT_EQ(names(defs["interpolation"]["enum"]), interpolation);
+  EXPECT_EQ(names(defs["handleType"]["enum"]), handle);
+  EXPECT_EQ(names(defs["extrapolation"]["enum"]), extrapolation);
+  EXPECT_EQ(names(defs["track"]["properties"]["type"]["enum"]), type);
+  EXPECT_EQ(names(defs["track"]["properties"]["colorSpace"]["enum"]), space);
+  EXPECT_EQ(names(defs["track"]["properties"]["eulerOrder"]["enum"]), order);
+}
+
+TEST(ClipJson, ReadsEveryShippedClip) {
+  for (const char* name : {"bouncing-ball", "easing-row", "lecture-ball"}) {
+    auto clip = read_clip_file(std::string(KINEMA_SOURCE_DIR "/scenes/clips/") + name + ".json");
+    ASSERT_TRUE(clip) << clip.error().message;
+    EXPECT_TRUE(Clip::build(*clip)) << name;
+  }
 }
 
 }  // namespace

@@ -50,6 +50,10 @@ struct HotBlock {
   alignas(16) std::uint32_t cubic[4] = {};     ///< All ones where the lane's segment is a cubic.
   alignas(16) std::uint32_t linear[4] = {};    ///< All ones where it is a straight line.
   alignas(16) std::uint32_t constant[4] = {};  ///< All ones where it is constant.
+  alignas(16) std::uint32_t slerp[4] = {};     ///< All ones where it is a rotation's great arc.
+  alignas(16) float omega[4] = {};             ///< Slerp: the arc's angle.
+  alignas(16) float inv_sin[4] = {};           ///< Slerp: 1 / sin(omega).
+  bool normalise[4] = {};                      ///< Normalise the lane's result (rotations).
   alignas(16) float p[4][4][4] = {};           ///< [component][Bernstein value][lane].
 };
 

@@ -122,17 +122,27 @@ struct TrackCursor {
 /// so that sampling a clip reads 96 bytes per track from a hot, sequential buffer instead of chasing
 /// each track's key arrays (ozz-animation keeps the same kind of per-track cache in its sampling
 /// context). Only plain segments qualify: Constant, Linear or Cubic, no easing, at most 4
-/// components, nothing to do after interpolation.
+/// components, nothing to do after interpolation but a rotation's normalisation.
 struct HotSegment {
   double start = 1.0;  ///< Segment start time; start > end marks an empty record.
   double end = 0.0;    ///< Segment end time (exclusive).
   double inv_dt = 0.0;
   std::uint32_t track = 0;    ///< Which track of the clip.
   std::uint32_t segment = 0;  ///< Which segment of the track.
-  std::uint8_t kind = 0;      ///< 1 Constant, 2 Linear, 3 Cubic.
+  std::uint8_t kind = 0;      ///< 1 Constant, 2 Linear, 3 Cubic, 4 Slerp.
   std::uint8_t components = 0;
+  std::uint8_t normalise = 0;  ///< 1: normalise the result (rotations).
+  float omega = 0.0F;          ///< Slerp: the arc's angle.
+  float inv_sin = 0.0F;        ///< Slerp: 1 / sin(omega).
   float p[16] = {};  ///< 4 Bernstein values per component.
 };
+
+/// sin(x) for x in [0, pi/2] in float, by its Taylor polynomial to x^11 (error below 6e-8): the
+/// same operations in the scalar and the SIMD slerp, so that both give the same bits.
+inline float slerp_sin(float x) noexcept {
+  const float x2 = x * x;
+  return x * (1.0F + x2 * (-1.0F / 6.0F + x2 * (1.0F / 120.0F + x2 * (-1.0F / 5040.0F + x2 * (1.0F / 362880.0F + x2 * (-1.0F / 39916800.0F))))));
+}
 
 /// An immutable, compiled track. Sampling is a pure function of the track and the time, allocates
 /// nothing and is thread-safe; `out` must hold components() floats.

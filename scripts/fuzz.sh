@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: Kinema contributors
+# Builds the libFuzzer targets (clang, ASan+UBSan) and runs the animation readers' fuzzer for
+# SECONDS (default 30) over a seed corpus made of the shipped clips and the shared glTF samples
+# (copied into build/fuzz/corpus with the reader byte in front, never into the project).
+# Exits non-zero on a crash, leaving the crashing input in build/fuzz/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds="${1:-30}"
+if command -v ccache >/dev/null; then
+  export CMAKE_CXX_COMPILER_LAUNCHER=ccache CCACHE_DIR="${CCACHE_DIR:-$PWD/build/ccache}"
+fi
+cmake --preset fuzz >/dev/null
+cmake --build --preset fuzz --target kinema_anim_fuzz >/dev/null
+corpus=build/fuzz/corpus
+mkdir -p "$corpus"
+seed() {  # seed KIND FILE: the file with the reader byte in front
+  { printf "\\x$(printf %02x "$1")"; cat "$2"; } >"$corpus/$(basename "$2").$1"
+}
+for f in scenes/clips/*.json; do seed 0 "$f"; done
+shared=../shared/data/gltf
+if [ -d "$shared" ]; then
+  # Self-contained .gltf seeds: the small sample files with their buffer inlined as a data URI.
+  for f in "$shared"/AnimatedCube/AnimatedCube.gltf "$shared"/InterpolationTest/InterpolationTest.gltf; do
+    dir=$(dirname "$f")
+    node -e '
+      const fs = require("fs"), path = require("path");
+      const [file, out] = process.argv.slice(1);
+      const j = JSON.parse(fs.readFileSync(file, "utf8"));
+      for (const b of j.buffers) b.uri = "data:application/octet-stream;base64," + fs.readFileSync(path.join(path.dirname(file), b.uri)).toString("base64");
+      delete j.images; delete j.textures; delete j.samplers;
+      for (const m of j.materials ?? []) delete m.pbrMetallicRoughness?.baseColorTexture;
+      fs.writeFileSync(out, "\x01" + JSON.stringify(j));' "$f" "$corpus/$(basename "$f").1"
+  done
+fi
+cd build/fuzz
+./tests/fuzz/kinema_anim_fuzz -max_total_time="$seconds" -max_len=65536 -timeout=10 -print_final_stats=1 corpus 2>&1 | tail -n 12

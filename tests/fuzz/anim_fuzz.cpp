@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: Kinema contributors
+// libFuzzer over the animation file readers: the first byte picks the reader (a Kinema clip in JSON,
+// a glTF file in JSON form, a binary .glb), the rest is the file. Whatever a reader accepts is also
+// built and sampled, so that a file that reads cleanly cannot crash playback either.
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "kinema/anim/clip_json.h"
+#include "kinema/anim/gltf.h"
+
+namespace {
+
+void play(const kinema::anim::RawClip& raw) {
+  auto clip = kinema::anim::Clip::build(raw);
+  if (!clip) return;
+  std::vector<float> out(clip->value_count());
+  kinema::anim::ClipCursor cursor = clip->make_cursor();
+  const double d = clip->duration();
+  for (double t : {-1.0, 0.0, 0.25 * d, 0.5 * d, d, 2.0 * d + 0.1, 0.1 * d}) {
+    clip->sample(t, cursor, out);
+    clip->sample(t, out);
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size < 1) return 0;
+  const std::uint8_t kind = data[0] % 3;
+  std::span<const std::uint8_t> file(data + 1, size - 1);
+  if (kind == 0) {
+    auto clip = kinema::anim::clip_from_json_text(std::string_view(reinterpret_cast<const char*>(file.data()), file.size()));
+    if (clip) {
+      play(*clip);
+      (void)kinema::anim::clip_to_json(*clip).dump();
+    }
+  } else {
+    auto gltf = kinema::anim::read_gltf_from_memory(kind == 1 ? "fuzz.gltf" : "fuzz.glb", file);
+    if (gltf) {
+      for (const auto& clip : gltf->clips) play(clip);
+      std::vector<double> times = {0.0, 0.5, 1.0};
+      (void)kinema::anim::sample_nodes(*gltf, times);
+    }
+  }
+  return 0;
+}
