@@ -11,7 +11,7 @@ using namespace kinema;
 
 namespace {
 
-void run_forward(benchmark::State& state, const anim::Clip& clip) {
+void run_forward(benchmark::State& state, const anim::Clip& clip, double dt = 1.0 / 60.0) {
   anim::ClipCursor cursor = clip.make_cursor();
   std::vector<float> out(clip.value_count());
   double t = 0.0;
@@ -19,7 +19,7 @@ void run_forward(benchmark::State& state, const anim::Clip& clip) {
     clip.sample(t, cursor, out);
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
-    t += 1.0 / 60.0;
+    t += dt;
     if (t > bench::kClipEnd) t -= bench::kClipEnd;
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(clip.track_count()));
@@ -53,11 +53,17 @@ const anim::Clip& slerp() {
 void ClipForwardLinear(benchmark::State& s) { run_forward(s, linear()); }
 void ClipForwardCubic(benchmark::State& s) { run_forward(s, cubic()); }
 void ClipForwardSlerp(benchmark::State& s) { run_forward(s, slerp()); }
+// Where forward playback spends its time: no track enters a new segment (1 us steps), or every
+// track does on every update (0.1 s steps, the key spacing).
+void ClipForwardLinearWithinSegments(benchmark::State& s) { run_forward(s, linear(), 1e-6); }
+void ClipForwardLinearEveryKey(benchmark::State& s) { run_forward(s, linear(), 0.1); }
 void ClipSeekLinear(benchmark::State& s) { run_seek(s, linear()); }
 void ClipSeekCubic(benchmark::State& s) { run_seek(s, cubic()); }
 BENCHMARK(ClipForwardLinear);
 BENCHMARK(ClipForwardCubic);
 BENCHMARK(ClipForwardSlerp);
+BENCHMARK(ClipForwardLinearWithinSegments);
+BENCHMARK(ClipForwardLinearEveryKey);
 BENCHMARK(ClipSeekLinear);
 BENCHMARK(ClipSeekCubic);
 

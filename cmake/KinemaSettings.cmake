@@ -31,6 +31,9 @@ if(EMSCRIPTEN)
     # clang 14 SLP-vectorises a Gauss-Legendre sum over de Casteljau evaluations wrongly (docs/build.md);
     # the loop vectoriser is kept.
     target_compile_options(kinema_settings INTERFACE -msimd128 -fno-slp-vectorize)
+    # Saturating float-to-int conversions (every engine since 2019): without them each conversion
+    # is a range-checked call sequence.
+    target_compile_options(kinema_settings INTERFACE -mnontrapping-fptoint)
     target_link_options(kinema_settings INTERFACE -msimd128)
   endif()
   target_link_options(kinema_settings INTERFACE -sALLOW_MEMORY_GROWTH=1)

@@ -68,6 +68,16 @@ Result<Clip> Clip::build(const RawClip& raw) {
       }
     }
   }
+  for (std::size_t k = 0; k < clip.block_components_.size(); ++k) {
+    bool contiguous = true;
+    for (int lane = 0; lane < 4; ++lane) {
+      const std::uint32_t track = clip.lane_track_[4 * k + static_cast<std::size_t>(lane)];
+      clip.lane_offset_.push_back(track == static_cast<std::uint32_t>(-1) ? -1 : static_cast<std::int64_t>(clip.offsets_[track]));
+      contiguous &= track != static_cast<std::uint32_t>(-1) &&
+                    clip.lane_offset_.back() == clip.lane_offset_[4 * k] + lane * clip.block_components_[k];
+    }
+    clip.block_contiguous_.push_back(contiguous);
+  }
   std::size_t base = 0;
   for (std::size_t i = 0; i < clip.tracks_.size(); ++i) {
     const Track& track = clip.tracks_[i];
@@ -105,6 +115,9 @@ namespace {
 // GCC/clang vector extensions: SSE natively, SIMD128 in wasm, the same lane arithmetic on both.
 using F4 = float __attribute__((vector_size(16)));
 using U4 = std::uint32_t __attribute__((vector_size(16)));
+using F2 = float __attribute__((vector_size(8)));
+using D2 = double __attribute__((vector_size(16)));
+using I2 = std::int64_t __attribute__((vector_size(16)));
 
 template <class V, class T>
 V load(const T* p) noexcept {
@@ -132,8 +145,17 @@ void put(HotBlock& block, int lane, const HotSegment& h, int comps) noexcept {
   block.omega[lane] = h.omega;
   block.inv_sin[lane] = h.inv_sin;
   block.normalise[lane] = h.normalise != 0;
-  for (int c = 0; c < comps; ++c)
-    for (int j = 0; j < 4; ++j) block.p[c][j][lane] = h.p[4 * c + j];
+  // Only the values the lane's weights use: a line's and an arc's inner weights are zero, a
+  // constant's last is, and zero times a stale (finite) value adds nothing.
+  if (h.kind == 3) {
+    for (int c = 0; c < comps; ++c)
+      for (int j = 0; j < 4; ++j) block.p[c][j][lane] = h.p[4 * c + j];
+  } else {
+    for (int c = 0; c < comps; ++c) {
+      block.p[c][0][lane] = h.p[4 * c];
+      block.p[c][3][lane] = h.p[4 * c + 3];
+    }
+  }
 }
 
 }  // namespace
@@ -176,13 +198,15 @@ void Clip::sample(double t, ClipCursor& cursor, std::span<float> out) const noex
   const std::size_t blocks = block_components_.size();
   for (std::size_t k = 0; k < blocks; ++k) {
     const HotBlock& b = cursor.blocks[k];
-    bool hit[4];
-    for (int l = 0; l < 4; ++l) hit[l] = t >= b.start[l] && t < b.end[l];
-    const bool all = hit[0] && hit[1] && hit[2] && hit[3];
-    // The same arithmetic as Track::evaluate, so both paths give the same values. (Built from
-    // scalars, not loaded from a stack array: four narrow stores then a wide load stall.)
-    const F4 u = {static_cast<float>((t - b.start[0]) * b.inv_dt[0]), static_cast<float>((t - b.start[1]) * b.inv_dt[1]),
-                  static_cast<float>((t - b.start[2]) * b.inv_dt[2]), static_cast<float>((t - b.start[3]) * b.inv_dt[3])};
+    // Which lanes are inside their segment, and each lane's u: the same arithmetic as
+    // Track::evaluate (double, then float), two lanes per instruction.
+    const D2 tt = {t, t};
+    const D2 start01 = load<D2>(b.start), start23 = load<D2>(b.start + 2);
+    const I2 in01 = (tt >= start01) & (tt < load<D2>(b.end)), in23 = (tt >= start23) & (tt < load<D2>(b.end + 2));
+    const bool all = (in01[0] & in01[1] & in23[0] & in23[1]) != 0;
+    const F2 u01 = __builtin_convertvector((tt - start01) * load<D2>(b.inv_dt), F2);
+    const F2 u23 = __builtin_convertvector((tt - start23) * load<D2>(b.inv_dt + 2), F2);
+    const F4 u = {u01[0], u01[1], u23[0], u23[1]};
     const F4 a = 1.0F - u;
     const F4 one = {1.0F, 1.0F, 1.0F, 1.0F};
     const U4 mc = load<U4>(b.cubic), ml = load<U4>(b.linear), mk = load<U4>(b.constant), ms = load<U4>(b.slerp);
@@ -199,12 +223,15 @@ void Clip::sample(double t, ClipCursor& cursor, std::span<float> out) const noex
     const F4 b2 = (F4)((U4)(3.0F * a * u * u) & mc);
     const F4 b3 = (F4)(((U4)(u * u * u) & mc) | ((U4)u & ml) | ((U4)s1 & ms));
     const int comps = block_components_[k];
-    const std::uint32_t* lanes = &lane_track_[4 * k];
     alignas(16) float r[4][4];
-    for (int c = 0; c < comps; ++c) {
+    const auto component = [&](int c) {
       const F4 v = b0 * load<F4>(b.p[c][0]) + b1 * load<F4>(b.p[c][1]) + b2 * load<F4>(b.p[c][2]) + b3 * load<F4>(b.p[c][3]);
       std::memcpy(r[c], &v, sizeof v);
-    }
+    };
+    component(0);
+    if (comps > 1) component(1);
+    if (comps > 2) component(2);
+    if (comps > 3) component(3);
     if (comps == 4 && (b.normalise[0] | b.normalise[1] | b.normalise[2] | b.normalise[3])) {
       // As Track::finish: one normalisation, in the same order of operations.
       for (int l = 0; l < 4; ++l) {
@@ -215,13 +242,25 @@ void Clip::sample(double t, ClipCursor& cursor, std::span<float> out) const noex
         }
       }
     }
+    const std::int64_t* dst_of = &lane_offset_[4 * k];
+    if (all && comps == 3 && block_contiguous_[k]) {
+      // Four consecutive vec3 targets: twelve floats in a row.
+      float* d = o + dst_of[0];
+      for (int l = 0; l < 4; ++l) {
+        d[3 * l] = r[0][l];
+        d[3 * l + 1] = r[1][l];
+        d[3 * l + 2] = r[2][l];
+      }
+      continue;
+    }
+    const bool hit[4] = {in01[0] != 0, in01[1] != 0, in23[0] != 0, in23[1] != 0};
     for (int l = 0; l < 4; ++l) {
-      const std::uint32_t track = lanes[l];
-      if (track == static_cast<std::uint32_t>(-1)) continue;
-      float* dst = o + offsets_[track];
-      if (all || hit[l]) {
+      if (dst_of[l] < 0) continue;
+      float* dst = o + dst_of[l];
+      if (hit[l]) {
         for (int c = 0; c < comps; ++c) dst[c] = r[c][l];
       } else {
+        const std::uint32_t track = lane_track_[4 * k + static_cast<std::size_t>(l)];
         tracks_[track].sample(t, cursor.tracks[track], std::span<float>(dst, static_cast<std::size_t>(comps)));
       }
     }

@@ -107,6 +107,8 @@ class Clip {
   std::vector<std::uint32_t> lane_track_;     // per block lane: the track, or -1 for padding
   std::vector<std::uint8_t> block_components_;  // per block
   std::vector<std::uint32_t> lane_of_track_;  // per track: its block lane, or -1
+  std::vector<std::int64_t> lane_offset_;     // per block lane: where its values go, or -1
+  std::vector<bool> block_contiguous_;        // per block: four full lanes with consecutive outputs
   std::vector<std::uint32_t> unblocked_;      // tracks always sampled one by one
 
   void restart(double t, ClipCursor& cursor) const noexcept;
