@@ -76,7 +76,7 @@ Result<Clip> Clip::build(const RawClip& raw) {
       contiguous &= track != static_cast<std::uint32_t>(-1) &&
                     clip.lane_offset_.back() == clip.lane_offset_[4 * k] + lane * clip.block_components_[k];
     }
-    clip.block_contiguous_.push_back(contiguous);
+    clip.block_contiguous_.push_back(contiguous ? 1 : 0);
   }
   std::size_t base = 0;
   for (std::size_t i = 0; i < clip.tracks_.size(); ++i) {
@@ -128,6 +128,26 @@ V load(const T* p) noexcept {
 
 constexpr std::uint32_t kAll = 0xffffffffu;
 
+// Two-input lane shuffles: GCC and clang spell them differently.
+#if defined(__clang__)
+#define KINEMA_SHUFFLE(a, b, i, j, k, l) __builtin_shufflevector(a, b, i, j, k, l)
+#else
+#define KINEMA_SHUFFLE(a, b, i, j, k, l) __builtin_shuffle(a, b, U4{i, j, k, l})
+#endif
+
+// Four vec3 results held as x, y and z vectors, stored as 12 consecutive floats (x0 y0 z0 x1 ...).
+inline void store_vec3x4(float* d, F4 x, F4 y, F4 z) noexcept {
+  const F4 xy = KINEMA_SHUFFLE(x, y, 0, 4, 1, 5);        // x0 y0 x1 y1
+  const F4 out0 = KINEMA_SHUFFLE(xy, z, 0, 1, 4, 2);     // x0 y0 z0 x1
+  const F4 yz = KINEMA_SHUFFLE(y, z, 1, 5, 2, 6);        // y1 z1 y2 z2
+  const F4 out1 = KINEMA_SHUFFLE(yz, x, 0, 1, 6, 2);     // y1 z1 x2 y2
+  const F4 xy3 = KINEMA_SHUFFLE(x, y, 3, 7, 3, 7);       // x3 y3 x3 y3
+  const F4 out2 = KINEMA_SHUFFLE(z, xy3, 2, 4, 5, 3);    // z2 x3 y3 z3
+  std::memcpy(d, &out0, 16);
+  std::memcpy(d + 4, &out1, 16);
+  std::memcpy(d + 8, &out2, 16);
+}
+
 // slerp_sin (track.h) on four lanes, the same operations.
 F4 slerp_sin4(F4 x) noexcept {
   const F4 x2 = x * x;
@@ -137,6 +157,8 @@ F4 slerp_sin4(F4 x) noexcept {
 void put(HotBlock& block, int lane, const HotSegment& h, int comps) noexcept {
   block.start[lane] = h.start;
   block.end[lane] = h.end;
+  block.latest_start = std::max(std::max(block.start[0], block.start[1]), std::max(block.start[2], block.start[3]));
+  block.earliest_end = std::min(std::min(block.end[0], block.end[1]), std::min(block.end[2], block.end[3]));
   block.inv_dt[lane] = h.inv_dt;
   block.cubic[lane] = h.kind == 3 ? kAll : 0u;
   block.linear[lane] = h.kind == 2 ? kAll : 0u;
@@ -202,58 +224,76 @@ void Clip::sample(double t, ClipCursor& cursor, std::span<float> out) const noex
     // Track::evaluate (double, then float), two lanes per instruction.
     const D2 tt = {t, t};
     const D2 start01 = load<D2>(b.start), start23 = load<D2>(b.start + 2);
-    const I2 in01 = (tt >= start01) & (tt < load<D2>(b.end)), in23 = (tt >= start23) & (tt < load<D2>(b.end + 2));
-    const bool all = (in01[0] & in01[1] & in23[0] & in23[1]) != 0;
+    const bool all = t >= b.latest_start && t < b.earliest_end;
     const F2 u01 = __builtin_convertvector((tt - start01) * load<D2>(b.inv_dt), F2);
     const F2 u23 = __builtin_convertvector((tt - start23) * load<D2>(b.inv_dt + 2), F2);
     const F4 u = {u01[0], u01[1], u23[0], u23[1]};
     const F4 a = 1.0F - u;
-    const F4 one = {1.0F, 1.0F, 1.0F, 1.0F};
-    const U4 mc = load<U4>(b.cubic), ml = load<U4>(b.linear), mk = load<U4>(b.constant), ms = load<U4>(b.slerp);
-    // Weights per lane: the cubic's Bernstein weights, (1 - u, 0, 0, u) for a line, (1, 0, 0, 0) for
-    // a constant, (sin((1 - u) w) / sin w, 0, 0, sin(u w) / sin w) for a slerp.
-    F4 s0 = {0.0F, 0.0F, 0.0F, 0.0F}, s1 = s0;
-    if (b.slerp[0] | b.slerp[1] | b.slerp[2] | b.slerp[3]) {
-      const F4 om = load<F4>(b.omega), isn = load<F4>(b.inv_sin);
-      s0 = slerp_sin4(a * om) * isn;
-      s1 = slerp_sin4(u * om) * isn;
-    }
-    const F4 b0 = (F4)(((U4)(a * a * a) & mc) | ((U4)a & ml) | ((U4)one & mk) | ((U4)s0 & ms));
-    const F4 b1 = (F4)((U4)(3.0F * a * a * u) & mc);
-    const F4 b2 = (F4)((U4)(3.0F * a * u * u) & mc);
-    const F4 b3 = (F4)(((U4)(u * u * u) & mc) | ((U4)u & ml) | ((U4)s1 & ms));
     const int comps = block_components_[k];
-    alignas(16) float r[4][4];
-    const auto component = [&](int c) {
-      const F4 v = b0 * load<F4>(b.p[c][0]) + b1 * load<F4>(b.p[c][1]) + b2 * load<F4>(b.p[c][2]) + b3 * load<F4>(b.p[c][3]);
-      std::memcpy(r[c], &v, sizeof v);
-    };
-    component(0);
-    if (comps > 1) component(1);
-    if (comps > 2) component(2);
-    if (comps > 3) component(3);
-    if (comps == 4 && (b.normalise[0] | b.normalise[1] | b.normalise[2] | b.normalise[3])) {
-      // As Track::finish: one normalisation, in the same order of operations.
-      for (int l = 0; l < 4; ++l) {
-        if (!b.normalise[l]) continue;
-        const float len = std::sqrt(((r[0][l] * r[0][l] + r[1][l] * r[1][l]) + r[2][l] * r[2][l]) + r[3][l] * r[3][l]);
-        if (len > 0.0F) {
-          for (int c = 0; c < 4; ++c) r[c][l] /= len;
-        }
+    F4 b0, b1, b2, b3;
+    bool line = false;
+    if ((b.linear[0] & b.linear[1] & b.linear[2] & b.linear[3]) == kAll) {
+      line = true;  // four straight lines: a p0 + u p3, exactly Track::evaluate's formula
+      b0 = a;
+      b1 = b2 = F4{0.0F, 0.0F, 0.0F, 0.0F};
+      b3 = u;
+    } else if ((b.slerp[0] & b.slerp[1] & b.slerp[2] & b.slerp[3]) == kAll) {
+      line = true;  // four great arcs: the same two-term sum with sine weights
+      const F4 om = load<F4>(b.omega), isn = load<F4>(b.inv_sin);
+      b0 = slerp_sin4(a * om) * isn;
+      b1 = b2 = F4{0.0F, 0.0F, 0.0F, 0.0F};
+      b3 = slerp_sin4(u * om) * isn;
+    } else if ((b.cubic[0] & b.cubic[1] & b.cubic[2] & b.cubic[3]) == kAll) {
+      b0 = a * a * a;
+      b1 = 3.0F * a * a * u;
+      b2 = 3.0F * a * u * u;
+      b3 = u * u * u;
+    } else {
+      const F4 one = {1.0F, 1.0F, 1.0F, 1.0F};
+      const U4 mc = load<U4>(b.cubic), ml = load<U4>(b.linear), mk = load<U4>(b.constant), ms = load<U4>(b.slerp);
+      // Weights per lane: the cubic's Bernstein weights, (1 - u, 0, 0, u) for a line, (1, 0, 0, 0)
+      // for a constant, (sin((1 - u) w) / sin w, 0, 0, sin(u w) / sin w) for a slerp.
+      F4 s0 = {0.0F, 0.0F, 0.0F, 0.0F}, s1 = s0;
+      if (b.slerp[0] | b.slerp[1] | b.slerp[2] | b.slerp[3]) {
+        const F4 om = load<F4>(b.omega), isn = load<F4>(b.inv_sin);
+        s0 = slerp_sin4(a * om) * isn;
+        s1 = slerp_sin4(u * om) * isn;
       }
+      b0 = (F4)(((U4)(a * a * a) & mc) | ((U4)a & ml) | ((U4)one & mk) | ((U4)s0 & ms));
+      b1 = (F4)((U4)(3.0F * a * a * u) & mc);
+      b2 = (F4)((U4)(3.0F * a * u * u) & mc);
+      b3 = (F4)(((U4)(u * u * u) & mc) | ((U4)u & ml) | ((U4)s1 & ms));
     }
+    const auto component = [&](int c) {
+      if (line) return b0 * load<F4>(b.p[c][0]) + b3 * load<F4>(b.p[c][3]);
+      return b0 * load<F4>(b.p[c][0]) + b1 * load<F4>(b.p[c][1]) + b2 * load<F4>(b.p[c][2]) + b3 * load<F4>(b.p[c][3]);
+    };
     const std::int64_t* dst_of = &lane_offset_[4 * k];
-    if (all && comps == 3 && block_contiguous_[k]) {
-      // Four consecutive vec3 targets: twelve floats in a row.
-      float* d = o + dst_of[0];
-      for (int l = 0; l < 4; ++l) {
-        d[3 * l] = r[0][l];
-        d[3 * l + 1] = r[1][l];
-        d[3 * l + 2] = r[2][l];
-      }
+    if (all && comps == 3 && block_contiguous_[k] != 0) {
+      // Four consecutive vec3 targets: twelve floats in a row, transposed in registers.
+      store_vec3x4(o + dst_of[0], component(0), component(1), component(2));
       continue;
     }
-    const bool hit[4] = {in01[0] != 0, in01[1] != 0, in23[0] != 0, in23[1] != 0};
+    alignas(16) float r[4][4];
+    for (int c = 0; c < comps; ++c) {
+      const F4 v = component(c);
+      std::memcpy(r[c], &v, sizeof v);
+    }
+    if (comps == 4 && (b.normalise[0] | b.normalise[1] | b.normalise[2] | b.normalise[3])) {
+      // As Track::finish: one normalisation, in the same order of operations (IEEE sqrt and division
+      // give the same bits in a lane as in a scalar).
+      const F4 x = load<F4>(r[0]), y = load<F4>(r[1]), z = load<F4>(r[2]), w = load<F4>(r[3]);
+      alignas(16) float len[4];
+      const F4 len2 = ((x * x + y * y) + z * z) + w * w;
+      std::memcpy(len, &len2, sizeof len);
+      for (float& v : len) v = std::sqrt(v);
+      for (int l = 0; l < 4; ++l) {
+        if (!b.normalise[l] || !(len[l] > 0.0F)) continue;
+        for (int c = 0; c < 4; ++c) r[c][l] /= len[l];
+      }
+    }
+    bool hit[4];
+    for (int l = 0; l < 4; ++l) hit[l] = t >= b.start[l] && t < b.end[l];
     for (int l = 0; l < 4; ++l) {
       if (dst_of[l] < 0) continue;
       float* dst = o + dst_of[l];

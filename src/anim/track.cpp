@@ -484,8 +484,7 @@ void Track::evaluate(std::uint32_t s, double t, float* out) const noexcept {
       const float a = 1.0F - u;
       const float b0 = inv_sin != 0.0F ? slerp_sin(a * omega) * inv_sin : a;
       const float b3 = inv_sin != 0.0F ? slerp_sin(u * omega) * inv_sin : u;
-      const float zero = 0.0F;
-      for (int c = 0; c < 4; ++c) out[c] = b0 * p[4 * c] + zero * p[4 * c + 1] + zero * p[4 * c + 2] + b3 * p[4 * c + 3];
+      for (int c = 0; c < 4; ++c) out[c] = b0 * p[4 * c] + b3 * p[4 * c + 3];
       return;
     }
   }

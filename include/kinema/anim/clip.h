@@ -47,6 +47,8 @@ struct HotBlock {
   double start[4] = {1.0, 1.0, 1.0, 1.0};  ///< start > end: no segment (the lane takes the slow path).
   double end[4] = {0.0, 0.0, 0.0, 0.0};
   double inv_dt[4] = {0.0, 0.0, 0.0, 0.0};
+  double latest_start = 1.0;  ///< max(start): the four lanes are all inside their segments for
+  double earliest_end = 0.0;  ///< latest_start <= t < earliest_end (one test instead of eight).
   alignas(16) std::uint32_t cubic[4] = {};     ///< All ones where the lane's segment is a cubic.
   alignas(16) std::uint32_t linear[4] = {};    ///< All ones where it is a straight line.
   alignas(16) std::uint32_t constant[4] = {};  ///< All ones where it is constant.
@@ -108,7 +110,7 @@ class Clip {
   std::vector<std::uint8_t> block_components_;  // per block
   std::vector<std::uint32_t> lane_of_track_;  // per track: its block lane, or -1
   std::vector<std::int64_t> lane_offset_;     // per block lane: where its values go, or -1
-  std::vector<bool> block_contiguous_;        // per block: four full lanes with consecutive outputs
+  std::vector<std::uint8_t> block_contiguous_;  // per block: four full lanes with consecutive outputs
   std::vector<std::uint32_t> unblocked_;      // tracks always sampled one by one
 
   void restart(double t, ClipCursor& cursor) const noexcept;
