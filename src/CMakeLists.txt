@@ -3,3 +3,4 @@
 add_subdirectory(core)
 add_subdirectory(curve)
 add_subdirectory(anim)
+add_subdirectory(particles)

@@ -55,3 +55,7 @@ if(NOT EMSCRIPTEN)
   add_executable(kinema_compare_samples tools/compare_samples.cpp)
   target_link_libraries(kinema_compare_samples PRIVATE kinema_third_party)
 endif()
+
+kinema_add_test_suite(kinema_particles_tests
+  SOURCES particles/integrate_test.cpp particles/store_test.cpp particles/system_test.cpp
+  DEPENDS kinema::particles)

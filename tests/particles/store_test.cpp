@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: Kinema contributors
+#include "kinema/particles/store.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace kinema::particles {
+namespace {
+
+TEST(ParticleStore, SpawnsUpToItsCapacityWithDefaults) {
+  ParticleStore s = ParticleStore::create(10).value();
+  auto [first, count] = s.spawn(4);
+  EXPECT_EQ(first, 0u);
+  EXPECT_EQ(count, 4u);
+  EXPECT_EQ(s.column(Column::Mass)[3], 1.0F);
+  EXPECT_TRUE(std::isinf(s.column(Column::Lifetime)[0]));
+  EXPECT_EQ(s.column(Column::ColorA)[0], 1.0F);
+  auto [first2, count2] = s.spawn(100);
+  EXPECT_EQ(first2, 4u);
+  EXPECT_EQ(count2, 6u);  // full
+  EXPECT_EQ(s.size(), 10u);
+}
+
+TEST(ParticleStore, KillingMovesTheLastParticleAndEveryColumnWithIt) {
+  ParticleStore s = ParticleStore::create(8).value();
+  const std::size_t heat = s.add_column("heat").value();
+  s.spawn(5);
+  for (std::size_t i = 0; i < 5; ++i) {
+    s.column(Column::PositionX)[i] = static_cast<float>(i);
+    s.column(heat)[i] = 10.0F * static_cast<float>(i);
+    s.column(Column::Lifetime)[i] = i % 2 == 0 ? 0.5F : 10.0F;  // 0, 2 and 4 expire
+    s.column(Column::Age)[i] = 1.0F;
+  }
+  EXPECT_EQ(s.kill_expired(), 3u);
+  ASSERT_EQ(s.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    // Whatever moved, its user column moved with it.
+    EXPECT_EQ(s.column(heat)[i], 10.0F * s.column(Column::PositionX)[i]);
+    EXPECT_EQ(std::fmod(s.column(Column::PositionX)[i], 2.0F), 1.0F);
+  }
+  EXPECT_FALSE(s.add_column("late"));  // only before the first particle
+  EXPECT_EQ(s.find_column("heat"), static_cast<int>(heat));
+  EXPECT_EQ(s.find_column("velocity_y"), static_cast<int>(Column::VelocityY));
+}
+
+TEST(ParticleStore, RefusesAnAbsurdCapacity) {
+  EXPECT_FALSE(ParticleStore::create(0));
+  auto huge = ParticleStore::create(std::size_t{1} << 40);
+  ASSERT_FALSE(huge);
+  EXPECT_NE(huge.error().message.find("capacity"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace kinema::particles
