@@ -57,5 +57,6 @@ if(NOT EMSCRIPTEN)
 endif()
 
 kinema_add_test_suite(kinema_particles_tests
-  SOURCES particles/integrate_test.cpp particles/store_test.cpp particles/system_test.cpp
+  SOURCES particles/integrate_test.cpp particles/scene_test.cpp particles/store_test.cpp particles/system_test.cpp
   DEPENDS kinema::particles)
+target_compile_definitions(kinema_particles_tests PRIVATE KINEMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -7,6 +7,7 @@
 
 #include "anim_command.h"
 #include "curve_command.h"
+#include "run_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"kinema: key-frame animation, curves and splines, particles and fluids.\n"
@@ -20,6 +21,8 @@ int main(int argc, char** argv) {
   CLI::App* sample = kinema::cli::add_sample_command(app, sample_options);
   kinema::cli::ConvertOptions convert_options;
   CLI::App* convert = kinema::cli::add_convert_command(app, convert_options);
+  kinema::cli::RunOptions run_options;
+  CLI::App* run = kinema::cli::add_run_command(app, run_options);
 
   try {
     app.parse(argc, argv);
@@ -39,5 +42,6 @@ int main(int argc, char** argv) {
   }
   if (sample->parsed()) return kinema::cli::run_sample_command(sample_options);
   if (convert->parsed()) return kinema::cli::run_convert_command(convert_options);
+  if (run->parsed()) return kinema::cli::run_run_command(run_options);
   return 2;
 }

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
 # SPDX-FileCopyrightText: Kinema contributors
 kinema_add_module(particles
-  SOURCES integrate.cpp store.cpp system.cpp
+  SOURCES frame_io.cpp integrate.cpp scene_json.cpp store.cpp system.cpp
   DEPENDS kinema::core)

@@ -47,9 +47,10 @@ std::optional<EmitterShape> emitter_shape_from_string(std::string_view name) noe
   return std::nullopt;
 }
 
-Result<ParticleSystem> ParticleSystem::create(SystemDesc desc) {
-  auto store = ParticleStore::create(desc.capacity);
-  if (!store) return tl::unexpected(store.error());
+Status ParticleSystem::validate(const SystemDesc& desc) {
+  if (desc.capacity < 1 || desc.capacity > kMaxCapacity) {
+    return fail("capacity: expected 1 to " + std::to_string(kMaxCapacity) + " particles, found " + std::to_string(desc.capacity));
+  }
   if (desc.substeps < 1 || desc.substeps > 1000) return fail("substeps: expected 1 to 1000, found " + std::to_string(desc.substeps));
   if (!(desc.max_speed > 0.0F)) return fail("maxSpeed: expected > 0");
   const Forces& f = desc.forces;
@@ -80,6 +81,13 @@ Result<ParticleSystem> ParticleSystem::create(SystemDesc desc) {
     if (!(p.restitution >= 0.0F && p.restitution <= 1.0F)) return fail(at + ".restitution: expected 0 to 1, found " + to_text(p.restitution));
     if (!(p.friction >= 0.0F && p.friction <= 1.0F)) return fail(at + ".friction: expected 0 to 1, found " + to_text(p.friction));
   }
+  return {};
+}
+
+Result<ParticleSystem> ParticleSystem::create(SystemDesc desc) {
+  if (auto ok = validate(desc); !ok) return tl::unexpected(ok.error());
+  auto store = ParticleStore::create(desc.capacity);
+  if (!store) return tl::unexpected(store.error());
   ParticleSystem s;
   s.store_ = std::move(*store);
   s.rng_ = Pcg32(desc.seed);

@@ -84,7 +84,12 @@ struct SystemDesc {
 
 class ParticleSystem {
  public:
-  /// Checks the description (every field named in the error) and makes the store.
+  /// The largest capacity: 2^26 particles (about 4 GB of columns).
+  static constexpr std::size_t kMaxCapacity = std::size_t{1} << 26;
+
+  /// Checks a description without allocating anything; errors name the field.
+  static Status validate(const SystemDesc& desc);
+  /// Checks the description and makes the store.
   static Result<ParticleSystem> create(SystemDesc desc);
 
   /// Emits, moves, collides and ages every particle by dt seconds, then removes the expired. Fails,

@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: Kinema contributors
+#include "kinema/particles/scene_json.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "kinema/particles/frame_io.h"
+
+namespace kinema::particles {
+namespace {
+
+TEST(SceneJson, ReadsEveryShippedScene) {
+  for (const char* name : {"fountain", "lecture-euler"}) {
+    auto scene = read_scene_file(std::string(KINEMA_SOURCE_DIR "/scenes/") + name + ".json");
+    ASSERT_TRUE(scene) << scene.error().message;
+    EXPECT_TRUE(ParticleSystem::create(scene->system)) << name;
+  }
+}
+
+TEST(SceneJson, TheLecturesSceneGivesTheLecturesSteps) {
+  auto scene = read_scene_file(KINEMA_SOURCE_DIR "/scenes/lecture-euler.json");
+  ASSERT_TRUE(scene) << scene.error().message;
+  auto system = ParticleSystem::create(scene->system).value();
+  const float expected[3][2] = {{0.1F, 0.2F}, {0.2F, -0.6F}, {0.3F, -2.4F}};
+  for (const auto& e : expected) {
+    ASSERT_TRUE(system.step(scene->dt));
+    EXPECT_NEAR(system.store().column(Column::PositionX)[0], e[0], 1e-6);
+    EXPECT_NEAR(system.store().column(Column::PositionY)[0], e[1], 2e-6);
+  }
+}
+
+TEST(SceneJson, NamesTheJsonPathOfABadField) {
+  const auto error = [](const char* text) {
+    auto s = scene_from_json_text(text);
+    return s ? std::string("(read)") : s.error().message;
+  };
+  EXPECT_EQ(error(R"({"emitters": [{"rate": "lots"}]})"), "emitters[0].rate: expected a number, found \"lots\"");
+  EXPECT_EQ(error(R"({"emitters": [{"speed": [1]}]})"), "emitters[0].speed: expected a number, [mean, variance] or {\"mean\", \"variance\"}, found [1]");
+  EXPECT_EQ(error(R"({"emitters": [{"shape": "torus"}]})").rfind("emitters[0].shape: expected point, line", 0), 0u);
+  EXPECT_EQ(error(R"({"forces": {"gravity": [0, -9.81]}})"), "forces.gravity: expected [x, y, z], found [0,-9.81]");
+  EXPECT_EQ(error(R"({"planes": [{"restitution": 2}]})"), "planes[0].restitution: expected 0 to 1, found 2");
+  EXPECT_EQ(error(R"({"capacity": 1e12})"), "capacity: expected an integer from 1 to 67108864, found 1000000000000.0");
+  EXPECT_EQ(error(R"({"integrator": "leapfrog"})").rfind("integrator: expected explicitEuler", 0), 0u);
+  EXPECT_EQ(error(R"({"emiters": []})"), "emiters: not a field here (a misspelling?)");
+  EXPECT_EQ(error("{").rfind("not valid JSON", 0), 0u);
+}
+
+TEST(FrameIo, WritesABinaryPlyThatReadsBack) {
+  ParticleStore s = ParticleStore::create(4).value();
+  s.spawn(2);
+  s.column(Column::PositionX)[1] = 1.5F;
+  s.column(Column::VelocityZ)[1] = -2.0F;
+  s.column(Column::ColorR)[1] = 0.5F;  // linear 0.5 is sRGB 188
+  s.column(Column::Size)[1] = 0.25F;
+  const std::string bytes = frame_bytes(s, FrameFormat::Ply);
+  const std::size_t body = bytes.find("end_header\n");
+  ASSERT_NE(body, std::string::npos);
+  EXPECT_NE(bytes.find("element vertex 2\n"), std::string::npos);
+  const char* p = bytes.data() + body + 11;
+  ASSERT_EQ(bytes.size() - (body + 11), 2u * 32u);  // 7 floats and 4 bytes per particle
+  float x, vz, size;
+  std::memcpy(&x, p + 32, 4);
+  std::memcpy(&vz, p + 32 + 20, 4);
+  std::memcpy(&size, p + 32 + 28, 4);
+  EXPECT_EQ(x, 1.5F);
+  EXPECT_EQ(vz, -2.0F);
+  EXPECT_EQ(static_cast<unsigned char>(p[32 + 24]), 188);
+  EXPECT_EQ(size, 0.25F);
+  const std::string csv = frame_bytes(s, FrameFormat::Csv);
+  EXPECT_EQ(csv.rfind("x,y,z,vx,vy,vz,r,g,b,a,size,age\n", 0), 0u);
+  EXPECT_NE(csv.find("\n1.5,0,0,0,0,-2,0.5,"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace kinema::particles
