@@ -30,8 +30,7 @@ struct Acceleration {
 };
 
 template <Integrator I>
-void step(ParticleStore& s, const Forces& forces, float dt) noexcept {
-  const std::size_t n = s.size();
+void step(ParticleStore& s, const Forces& forces, float dt, std::size_t begin, std::size_t end) noexcept {
   float* px = s.column(Column::PositionX).data();
   float* py = s.column(Column::PositionY).data();
   float* pz = s.column(Column::PositionZ).data();
@@ -41,7 +40,33 @@ void step(ParticleStore& s, const Forces& forces, float dt) noexcept {
   float* age = s.column(Column::Age).data();
   const float* mass = s.column(Column::Mass).data();
   const Acceleration accel{forces, forces.linear_drag != 0.0F || forces.quadratic_drag != 0.0F};
-  for (std::size_t i = 0; i < n; ++i) {
+  const bool uniform = !accel.drag && forces.force.x == 0.0F && forces.force.y == 0.0F && forces.force.z == 0.0F;
+  if constexpr (I == Integrator::ExplicitEuler || I == Integrator::SemiImplicitEuler) {
+    if (uniform) {
+      // The same acceleration for every particle (gravity alone): one streaming loop per axis, no
+      // mass read, vectorised; the same arithmetic per particle as the general loop below.
+      const float g[3] = {forces.gravity.x, forces.gravity.y, forces.gravity.z};
+      float* p[3] = {px, py, pz};
+      float* v[3] = {vx, vy, vz};
+      for (int axis = 0; axis < 3; ++axis) {
+        float* __restrict pa = p[axis];
+        float* __restrict va = v[axis];
+        const float a = g[axis] + 0.0F;
+        for (std::size_t i = begin; i < end; ++i) {
+          if constexpr (I == Integrator::ExplicitEuler) {
+            pa[i] += va[i] * dt;
+            va[i] += a * dt;
+          } else {
+            va[i] += a * dt;
+            pa[i] += va[i] * dt;
+          }
+        }
+      }
+      for (std::size_t i = begin; i < end; ++i) age[i] += dt;
+      return;
+    }
+  }
+  for (std::size_t i = begin; i < end; ++i) {
     const float im = 1.0F / mass[i];
     float ax, ay, az;
     accel(im, vx[i], vy[i], vz[i], ax, ay, az);
@@ -108,17 +133,33 @@ std::optional<Integrator> integrator_from_string(std::string_view name) noexcept
   return std::nullopt;
 }
 
-void integrate(ParticleStore& store, const Forces& forces, Integrator integrator, float dt, int substeps) noexcept {
-  const int n = substeps < 1 ? 1 : substeps;
-  const float h = dt / static_cast<float>(n);
+namespace {
+void integrate_range(ParticleStore& store, const Forces& forces, Integrator integrator, float h, int n, std::size_t begin,
+                     std::size_t end) noexcept {
+  // Every substep of a range before the next range: the particles do not interact, so this is the
+  // same result as substep by substep over all particles, with the range kept in cache.
   for (int k = 0; k < n; ++k) {
     switch (integrator) {
-      case Integrator::ExplicitEuler: step<Integrator::ExplicitEuler>(store, forces, h); break;
-      case Integrator::SemiImplicitEuler: step<Integrator::SemiImplicitEuler>(store, forces, h); break;
-      case Integrator::VelocityVerlet: step<Integrator::VelocityVerlet>(store, forces, h); break;
-      case Integrator::Rk4: step<Integrator::Rk4>(store, forces, h); break;
+      case Integrator::ExplicitEuler: step<Integrator::ExplicitEuler>(store, forces, h, begin, end); break;
+      case Integrator::SemiImplicitEuler: step<Integrator::SemiImplicitEuler>(store, forces, h, begin, end); break;
+      case Integrator::VelocityVerlet: step<Integrator::VelocityVerlet>(store, forces, h, begin, end); break;
+      case Integrator::Rk4: step<Integrator::Rk4>(store, forces, h, begin, end); break;
     }
   }
+}
+}  // namespace
+
+void integrate(ParticleStore& store, const Forces& forces, Integrator integrator, float dt, int substeps,
+               TaskSystem* tasks) noexcept {
+  const int n = substeps < 1 ? 1 : substeps;
+  const float h = dt / static_cast<float>(n);
+  if (tasks == nullptr || tasks->thread_count() < 2 || store.size() < 65536) {
+    integrate_range(store, forces, integrator, h, n, 0, store.size());
+    return;
+  }
+  tasks->parallel_for(store.size(), 32768, [&](std::size_t begin, std::size_t end) {
+    integrate_range(store, forces, integrator, h, n, begin, end);
+  });
 }
 
 }  // namespace kinema::particles

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string_view>
 
+#include "kinema/core/task.h"
 #include "kinema/particles/store.h"
 
 namespace kinema::particles {
@@ -43,7 +44,9 @@ enum class Integrator : std::uint8_t {
 const char* to_string(Integrator i) noexcept;
 std::optional<Integrator> integrator_from_string(std::string_view name) noexcept;
 
-/// Advances every live particle of the store by dt seconds in `substeps` equal steps, and ages it.
-void integrate(ParticleStore& store, const Forces& forces, Integrator integrator, float dt, int substeps = 1) noexcept;
+/// Advances every live particle of the store by dt seconds in `substeps` equal steps, and ages it;
+/// with a task system, in parallel chunks (the same result: particles do not interact here).
+void integrate(ParticleStore& store, const Forces& forces, Integrator integrator, float dt, int substeps = 1,
+               TaskSystem* tasks = nullptr) noexcept;
 
 }  // namespace kinema::particles
