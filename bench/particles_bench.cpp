@@ -40,7 +40,8 @@ void run_simple(benchmark::State& state, Integrator integrator) {
 void GravityExplicitEuler(benchmark::State& s) { run_simple(s, Integrator::ExplicitEuler); }
 void GravitySemiImplicitEuler(benchmark::State& s) { run_simple(s, Integrator::SemiImplicitEuler); }
 void GravityRk4(benchmark::State& s) { run_simple(s, Integrator::Rk4); }
-BENCHMARK(GravityExplicitEuler)->Args({1 << 20, 1})->Args({1 << 20, 2})->Args({1 << 16, 1});
+// 2^24 particles (about 470 MB of columns) do not fit any cache: the memory-bandwidth case.
+BENCHMARK(GravityExplicitEuler)->Args({1 << 24, 1})->Args({1 << 24, 2})->Args({1 << 20, 1})->Args({1 << 20, 2})->Args({1 << 16, 1});
 BENCHMARK(GravitySemiImplicitEuler)->Args({1 << 20, 1});
 BENCHMARK(GravityRk4)->Args({1 << 20, 1});
 
