@@ -23,6 +23,7 @@ export default defineConfig({
         index: resolve(import.meta.dirname, 'index.html'),
         curves: resolve(import.meta.dirname, 'curves.html'),
         animation: resolve(import.meta.dirname, 'animation.html'),
+        particles: resolve(import.meta.dirname, 'particles.html'),
       },
     },
   },

@@ -105,7 +105,24 @@ export interface AnimGltf extends EmbindObject {
   warnings(): string;
 }
 
+/** A running particle scene (Kinema's particle scene JSON, docs/particles.md). */
+export interface ParticleWorld extends EmbindObject {
+  /** Reads a scene and starts it: '' or an error naming the JSON path. */
+  load(json: string): string;
+  /** Advances by dt seconds (the scene's dt when dt <= 0): '' or a blow-up message. */
+  step(dt: number): string;
+  size(): number;
+  capacity(): number;
+  time(): number;
+  dt(): number;
+  name(): string;
+  /** A column ('position_x', 'velocity_y', 'color_r', 'color_a', 'size', ...) as a view of capacity()
+   *  floats over wasm memory, live particles first; null for an unknown name. */
+  column(name: string): Float32Array | null;
+}
+
 export interface KinemaModule {
+  ParticleWorld: new () => ParticleWorld;
   AnimClip: new () => AnimClip;
   AnimGltf: new () => AnimGltf;
   /** three.js's Quaternion.setFromEuler: [x, y, z, w]. */

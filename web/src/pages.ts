@@ -20,4 +20,10 @@ export const pages: StudioPage[] = [
     summary:
       'A graph editor and dope sheet over a clip: drag keys and Bezier handles, switch each segment between step, linear, Bezier, Hermite, Catmull-Rom and cubic spline, pick an easing, and watch an object animated in position, rotation, scale, colour and alpha; open a glTF file and play its animations; save and load clips as JSON, export glTF.',
   },
+  {
+    href: 'particles.html',
+    title: 'Particle systems',
+    summary:
+      'A fountain of point masses under gravity and drag, bouncing off the floor: pick the integrator (the lecture\'s explicit Euler, semi-implicit Euler, Verlet, RK4) and the time step, and change the emitter and forces live. The particles are drawn straight from the engine\'s memory.',
+  },
 ];

@@ -109,3 +109,17 @@ test('three.js GLTFLoader plays Kinema\'s exported glTF as Kinema does', async (
   }
   clip.delete();
 });
+
+test('the lecture\'s explicit Euler example through the particle bindings', () => {
+  const world = new kinema.ParticleWorld();
+  assert.equal(world.load(fs.readFileSync(path.join(root, 'scenes/lecture-euler.json'), 'utf8')), '');
+  const expected = [[0.1, 0.2], [0.2, -0.6], [0.3, -2.4]];
+  for (const [x, y] of expected) {
+    assert.equal(world.step(0), '');
+    near(world.column('position_x')[0], x, 1e-6, 'x');
+    near(world.column('position_y')[0], y, 2e-6, 'y');
+  }
+  assert.match(world.load('{"emitters": [{"rate": "lots"}]}'), /^emitters\[0\]\.rate: expected a number/);
+  assert.equal(world.size(), 1, 'a refused scene leaves the running one');
+  world.delete();
+});

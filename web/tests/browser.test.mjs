@@ -233,3 +233,36 @@ test('CSS easing and steps() agree with Chromium\'s own CSS animations', async (
   assert.deepEqual(problems, []);
   await page.close();
 });
+
+test('the particle page simulates the fountain and draws every live particle', async () => {
+  const { page, problems } = await open('particles.html?autoplay=0');
+  const r = await page.evaluate(() => {
+    const error = window.__studio.step(90);
+    return { error, count: window.__studio.particleCount() };
+  });
+  assert.equal(r.error, '');
+  // 3000 per second for 1.5 s, none expired yet (lifetimes 2.2 +- 0.4 s).
+  assert.ok(Math.abs(r.count - 4500) <= 2, `${r.count} particles after 1.5 s`);
+  await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+  assert.equal(await page.evaluate(() => window.__studio.drawCount()), r.count, 'every live particle is drawn');
+  // The jet rises: the highest particles are well above the emitter.
+  const top = await page.evaluate(() => Math.max(...window.__studio.world.column('position_y').slice(0, window.__studio.particleCount())));
+  assert.ok(top > 2, `the fountain reaches ${top} m`);
+  // Something was drawn: the canvas is not all background.
+  const lit = await page.evaluate(() => {
+    const c = document.querySelector('#view canvas');
+    const g = document.createElement('canvas');
+    g.width = c.width;
+    g.height = c.height;
+    const ctx = g.getContext('2d');
+    ctx.drawImage(c, 0, 0);
+    const d = ctx.getImageData(0, 0, g.width, g.height).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (d[i + 2] > 120 && d[i + 2] > d[i] + 40) n++;
+    return n;
+  });
+  assert.ok(lit > 500, `${lit} blue pixels`);
+  await page.screenshot({ path: path.join(shots, 'particles-fountain.png') });
+  assert.deepEqual(problems, []);
+  await page.close();
+});
