@@ -2,4 +2,4 @@
 # SPDX-FileCopyrightText: Kinema contributors
 kinema_add_module(particles
   SOURCES frame_io.cpp integrate.cpp scene_json.cpp store.cpp system.cpp
-  DEPENDS kinema::core)
+  DEPENDS kinema::anim)

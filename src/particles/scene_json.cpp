@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "kinema/anim/color.h"
+
 namespace kinema::particles {
 namespace {
 
@@ -119,6 +121,54 @@ Status plane(const json& j, const std::string& path, PlaneCollider& p) {
   return {};
 }
 
+// A curve over the normalised age: [[u, value...], ...] (colours may give "#rrggbb" as the value),
+// or {"interpolation": "catmullRom", "keys": [...]}.
+Status curve(const json& j, const std::string& path, anim::ValueType type, anim::RawTrack& out) {
+  out.type = type;
+  anim::Interpolation mode = anim::Interpolation::Linear;
+  const json* keys = &j;
+  if (j.is_object()) {
+    KINEMA_TRY(known(j, path, {"interpolation", "keys"}));
+    if (j.contains("interpolation")) {
+      const auto m = j["interpolation"].is_string() ? anim::interpolation_from_string(j["interpolation"].get<std::string>()) : std::nullopt;
+      if (!m || *m == anim::Interpolation::Hermite || *m == anim::Interpolation::CubicSpline) {
+        return wrong(path + ".interpolation", "step, linear, bezier or catmullRom", j["interpolation"]);
+      }
+      mode = *m;
+    }
+    if (!j.contains("keys")) return fail(path + ".keys: missing");
+    keys = &j["keys"];
+  }
+  if (!keys->is_array() || keys->empty()) return wrong(path, "an array of [age fraction, value...] keys", *keys);
+  const std::size_t comps = type == anim::ValueType::Color3 ? 3 : 1;
+  for (std::size_t k = 0; k < keys->size(); ++k) {
+    const json& key = (*keys)[k];
+    const std::string at = path + "[" + std::to_string(k) + "]";
+    anim::RawKey raw;
+    raw.interpolation = mode;
+    if (!key.is_array() || key.empty()) return wrong(at, "[age fraction, value...]", key);
+    float u = 0.0F;
+    KINEMA_TRY(number(key[0], at + "[0]", u));
+    if (u < 0.0F || u > 1.0F) return wrong(at + "[0]", "an age fraction from 0 to 1", key[0]);
+    raw.time = u;
+    if (comps == 3 && key.size() == 2 && key[1].is_string()) {
+      const auto c = anim::color_from_hex(key[1].get<std::string>());
+      if (!c) return wrong(at + "[1]", "a CSS hex colour such as \"#ff8800\"", key[1]);
+      raw.value = {c->r, c->g, c->b};
+    } else {
+      if (key.size() != comps + 1) return wrong(at, "[age fraction, " + std::string(comps == 3 ? "r, g, b" : "value") + "]", key);
+      for (std::size_t c = 0; c < comps; ++c) {
+        float v = 0.0F;
+        KINEMA_TRY(number(key[c + 1], at + "[" + std::to_string(c + 1) + "]", v));
+        raw.value.push_back(v);
+      }
+    }
+    out.keys.push_back(raw);
+  }
+  if (auto built = anim::Track::build(out); !built) return tl::unexpected(built.error().within(path));
+  return {};
+}
+
 }  // namespace
 
 Result<Scene> scene_from_json_text(std::string_view text) {
@@ -130,7 +180,7 @@ Result<Scene> scene_from_json_text(std::string_view text) {
   }
   if (!j.is_object()) return wrong("(top level)", "an object", j);
   KINEMA_TRY(known(j, "", {"format", "version", "name", "capacity", "integrator", "substeps", "seed", "dt", "frames", "maxSpeed",
-                           "forces", "emitters", "planes"}));
+                           "forces", "emitters", "planes", "overLife"}));
   if (j.contains("format") && j["format"] != "kinema-particles") return wrong("format", "\"kinema-particles\"", j["format"]);
   if (j.contains("version") && j["version"] != 1) return wrong("version", "1", j["version"]);
   Scene scene;
@@ -195,6 +245,14 @@ Result<Scene> scene_from_json_text(std::string_view text) {
       KINEMA_TRY(plane(j["planes"][i], "planes[" + std::to_string(i) + "]", p));
       d.planes.push_back(p);
     }
+  }
+  if (j.contains("overLife")) {
+    const json& o = j["overLife"];
+    if (!o.is_object()) return wrong("overLife", "an object with color, alpha and size curves", o);
+    KINEMA_TRY(known(o, "overLife", {"color", "alpha", "size"}));
+    if (o.contains("color")) KINEMA_TRY(curve(o["color"], "overLife.color", anim::ValueType::Color3, d.over_life.color));
+    if (o.contains("alpha")) KINEMA_TRY(curve(o["alpha"], "overLife.alpha", anim::ValueType::Alpha, d.over_life.alpha));
+    if (o.contains("size")) KINEMA_TRY(curve(o["size"], "overLife.size", anim::ValueType::Float, d.over_life.size));
   }
   // The system's own checks (ranges, counts), reported by field too.
   if (auto ok = ParticleSystem::validate(d); !ok) return tl::unexpected(ok.error());

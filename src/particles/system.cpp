@@ -81,6 +81,15 @@ Status ParticleSystem::validate(const SystemDesc& desc) {
     if (!(p.restitution >= 0.0F && p.restitution <= 1.0F)) return fail(at + ".restitution: expected 0 to 1, found " + to_text(p.restitution));
     if (!(p.friction >= 0.0F && p.friction <= 1.0F)) return fail(at + ".friction: expected 0 to 1, found " + to_text(p.friction));
   }
+  const auto check_curve = [](const anim::RawTrack& t, anim::ValueType type, const char* name) -> Status {
+    if (t.keys.empty()) return {};
+    if (t.type != type) return fail(std::string("overLife.") + name + ": expected a " + anim::to_string(type) + " track");
+    if (auto built = anim::Track::build(t); !built) return tl::unexpected(built.error().within(std::string("overLife.") + name));
+    return {};
+  };
+  if (auto ok = check_curve(desc.over_life.color, anim::ValueType::Color3, "color"); !ok) return ok;
+  if (auto ok = check_curve(desc.over_life.alpha, anim::ValueType::Alpha, "alpha"); !ok) return ok;
+  if (auto ok = check_curve(desc.over_life.size, anim::ValueType::Float, "size"); !ok) return ok;
   return {};
 }
 
@@ -89,6 +98,12 @@ Result<ParticleSystem> ParticleSystem::create(SystemDesc desc) {
   auto store = ParticleStore::create(desc.capacity);
   if (!store) return tl::unexpected(store.error());
   ParticleSystem s;
+  if (!desc.over_life.color.keys.empty()) s.color_over_life_ = anim::Track::build(desc.over_life.color).value();
+  if (!desc.over_life.alpha.keys.empty()) s.alpha_over_life_ = anim::Track::build(desc.over_life.alpha).value();
+  if (!desc.over_life.size.keys.empty()) {
+    s.size_over_life_ = anim::Track::build(desc.over_life.size).value();
+    s.birth_size_column_ = static_cast<int>(store->add_column("birth_size").value());
+  }
   s.store_ = std::move(*store);
   s.rng_ = Pcg32(desc.seed);
   s.carry_.assign(desc.emitters.size(), 0.0);
@@ -153,10 +168,42 @@ void ParticleSystem::emit(const Emitter& e, int count) {
     store_.column(Column::Lifetime)[i] = std::max(0.0F, draw(e.lifetime));
     store_.column(Column::Mass)[i] = std::max(1e-6F, draw(e.mass));
     store_.column(Column::Size)[i] = std::max(0.0F, draw(e.size));
+    if (birth_size_column_ >= 0) store_.column(static_cast<std::size_t>(birth_size_column_))[i] = store_.column(Column::Size)[i];
     store_.column(Column::ColorR)[i] = e.color.x;
     store_.column(Column::ColorG)[i] = e.color.y;
     store_.column(Column::ColorB)[i] = e.color.z;
     store_.column(Column::ColorA)[i] = std::clamp(draw(e.alpha), 0.0F, 1.0F);
+  }
+}
+
+void ParticleSystem::apply_over_life() {
+  if (!color_over_life_ && !alpha_over_life_ && !size_over_life_) return;
+  const float* age = store_.column(Column::Age).data();
+  const float* life = store_.column(Column::Lifetime).data();
+  float* r = store_.column(Column::ColorR).data();
+  float* g = store_.column(Column::ColorG).data();
+  float* b = store_.column(Column::ColorB).data();
+  float* a = store_.column(Column::ColorA).data();
+  float* size = store_.column(Column::Size).data();
+  const float* birth = birth_size_column_ >= 0 ? store_.column(static_cast<std::size_t>(birth_size_column_)).data() : nullptr;
+  anim::TrackCursor cc, ca, cs;
+  float v[3];
+  for (std::size_t i = 0; i < store_.size(); ++i) {
+    const double u = life[i] > 0.0F && std::isfinite(life[i]) ? std::min(1.0, static_cast<double>(age[i]) / life[i]) : 0.0;
+    if (color_over_life_) {
+      color_over_life_->sample(u, cc, std::span<float>(v, 3));
+      r[i] = v[0];
+      g[i] = v[1];
+      b[i] = v[2];
+    }
+    if (alpha_over_life_) {
+      alpha_over_life_->sample(u, ca, std::span<float>(v, 1));
+      a[i] = v[0];
+    }
+    if (size_over_life_) {
+      size_over_life_->sample(u, cs, std::span<float>(v, 1));
+      size[i] = birth[i] * v[0];
+    }
   }
 }
 
@@ -232,6 +279,7 @@ Status ParticleSystem::step(float dt) {
     }
   }
   store_.kill_expired();
+  apply_over_life();
   time_ += dt;
   ++steps_;
   return {};

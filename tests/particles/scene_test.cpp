@@ -12,7 +12,7 @@ namespace kinema::particles {
 namespace {
 
 TEST(SceneJson, ReadsEveryShippedScene) {
-  for (const char* name : {"fountain", "lecture-euler"}) {
+  for (const char* name : {"fire", "fountain", "lecture-euler"}) {
     auto scene = read_scene_file(std::string(KINEMA_SOURCE_DIR "/scenes/") + name + ".json");
     ASSERT_TRUE(scene) << scene.error().message;
     EXPECT_TRUE(ParticleSystem::create(scene->system)) << name;
@@ -45,6 +45,25 @@ TEST(SceneJson, NamesTheJsonPathOfABadField) {
   EXPECT_EQ(error(R"({"integrator": "leapfrog"})").rfind("integrator: expected explicitEuler", 0), 0u);
   EXPECT_EQ(error(R"({"emiters": []})"), "emiters: not a field here (a misspelling?)");
   EXPECT_EQ(error("{").rfind("not valid JSON", 0), 0u);
+}
+
+// Colour, alpha and size over life are anim tracks over the normalised age: a particle half-way
+// through its life has the curves' values at 0.5.
+TEST(OverLife, DrivesColourAlphaAndSizeByTheNormalisedAge) {
+  auto scene = scene_from_json_text(R"({
+    "dt": 0.1, "forces": {"gravity": [0, 0, 0]},
+    "emitters": [{"bursts": [{"time": 0, "count": 1}], "lifetime": 2, "size": 0.5}],
+    "overLife": {"color": [[0, 1, 0, 0], [1, 0, 0, 1]], "alpha": [[0, 1], [1, 0]], "size": [[0, 1], [1, 3]]}})");
+  ASSERT_TRUE(scene) << scene.error().message;
+  auto system = ParticleSystem::create(scene->system).value();
+  for (int i = 0; i < 10; ++i) ASSERT_TRUE(system.step(0.1F));  // age 1 s of 2: u = 0.5
+  const auto& st = system.store();
+  EXPECT_NEAR(st.column(Column::ColorR)[0], 0.5, 1e-5);
+  EXPECT_NEAR(st.column(Column::ColorB)[0], 0.5, 1e-5);
+  EXPECT_NEAR(st.column(Column::ColorA)[0], 0.5, 1e-5);
+  EXPECT_NEAR(st.column(Column::Size)[0], 0.5 * 2.0, 1e-5);  // born 0.5, times 2 at u = 0.5
+  EXPECT_EQ(scene_from_json_text(R"({"overLife": {"alpha": [[0.5, 1], [0.2, 0]]}})").error().message.rfind("overLife.alpha: keys[1].time", 0), 0u);
+  EXPECT_EQ(scene_from_json_text(R"({"overLife": {"color": [[0, "#zzz"]]}})").error().message.rfind("overLife.color[0][1]: expected a CSS hex colour", 0), 0u);
 }
 
 TEST(FrameIo, WritesABinaryPlyThatReadsBack) {

@@ -9,6 +9,7 @@
 import GUI from 'lil-gui';
 import * as THREE from 'three';
 
+import fire from '../../scenes/fire.json?raw';
 import fountain from '../../scenes/fountain.json?raw';
 import './style.css';
 import { loadEngine } from './engine';
@@ -19,8 +20,10 @@ const hud = new FrameHud();
 const params = new URLSearchParams(location.search);
 const autoplay = params.get('autoplay') !== '0';
 
-const base = JSON.parse(fountain);
+const scenes: Record<string, string> = { fountain, fire };
+let base = JSON.parse(scenes[params.get('scene') === 'fire' ? 'fire' : 'fountain']);
 const state = {
+  scene: params.get('scene') === 'fire' ? 'fire' : 'fountain',
   playing: autoplay,
   integrator: base.integrator as string,
   dt: base.dt as number,
@@ -31,9 +34,24 @@ const state = {
   gravity: -9.81,
   drag: base.forces.linearDrag as number,
   wind: 0,
-  restitution: base.planes[0].restitution as number,
+  restitution: (base.planes?.[0]?.restitution ?? 0.3) as number,
   pointScale: 1,
 };
+
+/** The panel's values from a scene's JSON. */
+function fromScene(): void {
+  state.integrator = base.integrator;
+  state.dt = base.dt;
+  state.substeps = base.substeps ?? 1;
+  state.rate = base.emitters[0].rate;
+  state.speed = base.emitters[0].speed[0];
+  state.spread = base.emitters[0].spread;
+  state.gravity = base.forces.gravity[1];
+  state.drag = base.forces.linearDrag ?? 0;
+  state.wind = base.forces.wind?.[0] ?? 0;
+  state.restitution = base.planes?.[0]?.restitution ?? 0.3;
+}
+fromScene();
 
 const world = new kinema.ParticleWorld();
 const errorEl = document.getElementById('error')!;
@@ -50,7 +68,7 @@ function sceneJson(): string {
   s.forces.gravity = [0, state.gravity, 0];
   s.forces.linearDrag = state.drag;
   s.forces.wind = [state.wind, 0, 0];
-  s.planes[0].restitution = state.restitution;
+  if (s.planes?.[0]) s.planes[0].restitution = state.restitution;
   return JSON.stringify(s);
 }
 
@@ -131,6 +149,12 @@ function rebuild(): void {
 
 // --- the panel -----------------------------------------------------------------------------------
 const gui = new GUI({ container: document.getElementById('gui')!, title: 'Particle system' });
+gui.add(state, 'scene', Object.keys(scenes)).name('scene').onChange((name: string) => {
+  base = JSON.parse(scenes[name]);
+  fromScene();
+  gui.controllersRecursive().forEach((c) => c.updateDisplay());
+  rebuild();
+});
 gui.add(state, 'playing').name('play').listen();
 gui.add(state, 'integrator', ['explicitEuler', 'semiImplicitEuler', 'velocityVerlet', 'rk4']).name('integrator').onChange(rebuild);
 gui.add(state, 'dt', 0.002, 0.05, 0.001).name('dt (s)').onFinishChange(rebuild);

@@ -266,3 +266,27 @@ test('the particle page simulates the fountain and draws every live particle', a
   assert.deepEqual(problems, []);
   await page.close();
 });
+
+test('the fire scene colours and grows its particles over their lives', async () => {
+  const { page, problems } = await open('particles.html?autoplay=0&scene=fire');
+  const r = await page.evaluate(() => {
+    const error = window.__studio.step(60);
+    const w = window.__studio.world;
+    const n = w.size();
+    const age = w.column('age').slice(0, n), life = w.column('lifetime').slice(0, n), g = w.column('color_g').slice(0, n);
+    // Young particles are yellow-white (green high), old ones dark red to grey (green low).
+    let young = 0, old = 0, ny = 0, no = 0;
+    for (let i = 0; i < n; i++) {
+      const u = age[i] / life[i];
+      if (u < 0.1) { young += g[i]; ny++; } else if (u > 0.6 && u < 0.8) { old += g[i]; no++; }
+    }
+    return { error, n, young: young / ny, old: old / no };
+  });
+  assert.equal(r.error, '');
+  assert.ok(r.n > 3000, `${r.n} particles`);
+  assert.ok(r.young > 0.5 && r.old < 0.2, `green falls over life: ${r.young} young, ${r.old} old`);
+  await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+  await page.screenshot({ path: path.join(shots, 'particles-fire.png') });
+  assert.deepEqual(problems, []);
+  await page.close();
+});

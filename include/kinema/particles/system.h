@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "kinema/anim/track.h"
 #include "kinema/core/random.h"
 #include "kinema/core/result.h"
 #include "kinema/particles/integrate.h"
@@ -70,6 +71,15 @@ struct PlaneCollider {
   Response response = Response::Bounce;
 };
 
+/// Attributes over a particle's life, as key-frame tracks of the anim module over its normalised age
+/// u = age / lifetime in [0, 1] (so any interpolation and easing of the anim module applies). Each is
+/// optional (empty: unchanged).
+struct OverLife {
+  anim::RawTrack color;  ///< Color3: the particle's colour (linear RGB).
+  anim::RawTrack alpha;  ///< Alpha: the particle's alpha.
+  anim::RawTrack size;   ///< Float: a multiplier of the size the particle was born with.
+};
+
 /// What a system is made of; validated by ParticleSystem::create.
 struct SystemDesc {
   std::size_t capacity = 10000;
@@ -78,6 +88,7 @@ struct SystemDesc {
   Integrator integrator = Integrator::SemiImplicitEuler;
   int substeps = 1;
   std::vector<PlaneCollider> planes;
+  OverLife over_life;
   std::uint64_t seed = 1;
   float max_speed = 1.0e4F;  ///< m/s: a faster particle is a blow-up, and the step fails.
 };
@@ -108,11 +119,14 @@ class ParticleSystem {
  private:
   void emit(const Emitter& e, int count);
   void collide();
+  void apply_over_life();
 
   SystemDesc desc_;
   ParticleStore store_;
   Pcg32 rng_{1};
   std::vector<double> carry_;  // per emitter: fractional particles owed by its rate
+  std::optional<anim::Track> color_over_life_, alpha_over_life_, size_over_life_;
+  int birth_size_column_ = -1;  // the size drawn at birth, when a size curve scales it
   double time_ = 0.0;
   std::uint64_t steps_ = 0;
 };
