@@ -3,6 +3,7 @@
 #include "kinema/particles/store.h"
 
 #include <limits>
+#include <new>
 
 namespace kinema::particles {
 namespace {
@@ -18,9 +19,14 @@ Result<ParticleStore> ParticleStore::create(std::size_t capacity) {
   }
   ParticleStore s;
   s.capacity_ = capacity;
-  for (const char* name : kNames) {
-    s.columns_.emplace_back(capacity, 0.0F);
-    s.names_.emplace_back(name);
+  try {
+    for (const char* name : kNames) {
+      s.columns_.emplace_back(capacity, 0.0F);
+      s.names_.emplace_back(name);
+    }
+  } catch (const std::bad_alloc&) {
+    return fail("capacity: not enough memory for " + std::to_string(capacity) + " particles (" +
+                std::to_string(capacity * 4 * s.names_.size() / (1024 * 1024)) + " MB of columns so far)");
   }
   return s;
 }

@@ -47,7 +47,7 @@ TEST(ParticleStore, KillingMovesTheLastParticleAndEveryColumnWithIt) {
 
 TEST(ParticleStore, RefusesAnAbsurdCapacity) {
   EXPECT_FALSE(ParticleStore::create(0));
-  auto huge = ParticleStore::create(std::size_t{1} << 40);
+  auto huge = ParticleStore::create((std::size_t{1} << 28) + 1);  // (size_t is 32 bits in wasm)
   ASSERT_FALSE(huge);
   EXPECT_NE(huge.error().message.find("capacity"), std::string::npos);
 }
