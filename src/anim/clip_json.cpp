@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "kinema/anim/rotation.h"
+#include "kinema/core/file.h"
 #include "kinema/core/format.h"
 
 namespace kinema::anim {
@@ -350,25 +351,6 @@ json clip_to_json(const RawClip& clip) {
   }
   j["tracks"] = tracks;
   return j;
-}
-
-Status write_file_atomically(const std::string& path, std::string_view text) {
-  const std::string tmp = path + ".tmp-kinema";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return fail(path + ": cannot write the file (cannot create " + tmp + ")");
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      return fail(path + ": writing failed (disk full?)");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    return fail(path + ": cannot replace the file");
-  }
-  return {};
 }
 
 Status write_clip_file(const std::string& path, const RawClip& clip) {

@@ -12,7 +12,7 @@
 #include <glm/gtx/matrix_decompose.hpp>
 #include "anim/tinygltf_config.h"
 
-#include "kinema/anim/clip_json.h"
+#include "kinema/core/file.h"
 #include "kinema/core/format.h"
 
 namespace kinema::anim {

@@ -2,11 +2,12 @@
 // SPDX-FileCopyrightText: Kinema contributors
 #include "kinema/particles/frame_io.h"
 
+#include "kinema/core/file.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 
 namespace kinema::particles {
 namespace {
@@ -59,23 +60,7 @@ std::string frame_bytes(const ParticleStore& s, FrameFormat format) {
 }
 
 Status write_frame(const std::string& path, const ParticleStore& store, FrameFormat format) {
-  const std::string bytes = frame_bytes(store, format);
-  const std::string tmp = path + ".tmp-kinema";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return fail(path + ": cannot write the file");
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      return fail(path + ": writing failed (disk full?)");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    return fail(path + ": cannot replace the file");
-  }
-  return {};
+  return write_file_atomically(path, frame_bytes(store, format));
 }
 
 }  // namespace kinema::particles

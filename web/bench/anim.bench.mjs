@@ -8,32 +8,16 @@
 //   node bench/anim.bench.mjs [--native ../build/release/bench/kinema_anim_bench] [--runs 15]
 import { execFileSync } from 'node:child_process';
 import os from 'node:os';
-import { performance } from 'node:perf_hooks';
 
 import * as THREE from 'three';
 
 import { loadKinema } from '../tests/load-kinema.mjs';
+import { makeTimer, option } from './timing.mjs';
 
-const args = process.argv.slice(2);
-const opt = (name, fallback) => {
-  const i = args.indexOf(name);
-  return i >= 0 ? args[i + 1] : fallback;
-};
-const runs = Number(opt('--runs', 15));
-const nativePath = opt('--native', '');
-const median = (a) => [...a].sort((x, y) => x - y)[Math.floor(a.length / 2)];
-
-// Microseconds per update: the median over `runs` timings of fn(), which does `updates` updates.
-function time(fn, updates) {
-  for (let i = 0; i < 3; i++) fn();
-  const t = [];
-  for (let r = 0; r < runs; r++) {
-    const t0 = performance.now();
-    fn();
-    t.push(((performance.now() - t0) * 1e3) / updates);
-  }
-  return median(t);
-}
+const runs = Number(option('--runs', 15));
+const nativePath = option('--native', '');
+// Microseconds per update (see timing.mjs).
+const time = makeTimer(runs, 1e3);
 
 const kinema = await loadKinema();
 const tracks = kinema.benchAnimTracks;

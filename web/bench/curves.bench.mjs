@@ -6,35 +6,18 @@
 //   node bench/curves.bench.mjs [--native ../build/release/bench/kinema_curve_bench] [--runs 15]
 import { execFileSync } from 'node:child_process';
 import os from 'node:os';
-import { performance } from 'node:perf_hooks';
 
 import { Bezier } from 'bezier-js';
 
 import { loadKinema } from '../tests/load-kinema.mjs';
+import { makeTimer, option } from './timing.mjs';
 
-const args = process.argv.slice(2);
-const opt = (name, fallback) => {
-  const i = args.indexOf(name);
-  return i >= 0 ? args[i + 1] : fallback;
-};
-const runs = Number(opt('--runs', 15));
-const nativePath = opt('--native', '');
+const runs = Number(option('--runs', 15));
+const nativePath = option('--native', '');
 
 const kinema = await loadKinema();
-const median = (a) => [...a].sort((x, y) => x - y)[Math.floor(a.length / 2)];
-
-// ns per item: the median over `runs` timings of fn(), which does `items` items, after warm-up
-// (the first long calls run in V8's baseline tier).
-function time(fn, items) {
-  for (let i = 0; i < 3; i++) fn();
-  const t = [];
-  for (let r = 0; r < runs; r++) {
-    const t0 = performance.now();
-    fn();
-    t.push(((performance.now() - t0) * 1e6) / items);
-  }
-  return median(t);
-}
+// ns per item (see timing.mjs).
+const time = makeTimer(runs, 1e6);
 
 let sink = 0;
 const reps = 2000;

@@ -29,7 +29,4 @@ nlohmann::json clip_to_json(const RawClip& clip);
 /// leaves any earlier file intact.
 Status write_clip_file(const std::string& path, const RawClip& clip);
 
-/// Writes `text` to `path` through a temporary file in the same folder, renamed into place.
-Status write_file_atomically(const std::string& path, std::string_view text);
-
 }  // namespace kinema::anim
