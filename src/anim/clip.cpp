@@ -117,7 +117,6 @@ using F4 = float __attribute__((vector_size(16)));
 using U4 = std::uint32_t __attribute__((vector_size(16)));
 using F2 = float __attribute__((vector_size(8)));
 using D2 = double __attribute__((vector_size(16)));
-using I2 = std::int64_t __attribute__((vector_size(16)));
 
 template <class V, class T>
 V load(const T* p) noexcept {

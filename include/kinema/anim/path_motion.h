@@ -45,7 +45,6 @@ class PathMotion {
     std::vector<double> u(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) u[static_cast<std::size_t>(i)] = table_.parameter_at_fraction(static_cast<double>(i) / (n - 1));
     frames_ = curve::rotation_minimizing_frames(table_.curve(), u, up_);
-    frame_params_ = std::move(u);
   }
 
   /// The pose at progress p in [0, 1] of the journey (clamped): the eased progress is the fraction of
@@ -99,7 +98,6 @@ class PathMotion {
   PathOrientation orientation_;
   Vec3 up_;
   std::vector<curve::Frame> frames_;
-  std::vector<double> frame_params_;
 };
 
 }  // namespace kinema::anim

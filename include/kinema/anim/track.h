@@ -207,7 +207,7 @@ class Track {
   std::vector<Kind> kind_;        // per segment
   std::vector<Ease> ease_;        // per segment
   std::vector<float> control_;    // per segment and component: 4 Bernstein values (Linear: p0, p3)
-  std::vector<float> time_control_;  // BezierTime: per segment and component, inner time controls
+  std::vector<float> time_control_;  // Curved: per segment and component, inner time controls
                                      // (a, b) in [0, 1] of the normalised x(u), 2 floats
   std::vector<float> slerp_;      // Slerp: per segment, the arc angle and 1 / sin of it
   std::vector<float> first_;      // the first key's value (interpolation space)
