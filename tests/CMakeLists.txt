@@ -19,7 +19,7 @@ function(kinema_add_test_suite name)
 endfunction()
 
 kinema_add_test_suite(kinema_core_tests
-  SOURCES core/assert_test.cpp core/random_test.cpp core/result_test.cpp core/task_test.cpp
+  SOURCES core/assert_test.cpp core/random_test.cpp core/result_test.cpp core/task_test.cpp core/triangle_mesh_test.cpp
   DEPENDS kinema::core)
 
 kinema_add_test_suite(kinema_curve_tests
@@ -57,6 +57,7 @@ if(NOT EMSCRIPTEN)
 endif()
 
 kinema_add_test_suite(kinema_particles_tests
-  SOURCES particles/integrate_test.cpp particles/scene_test.cpp particles/store_test.cpp particles/system_test.cpp
+  SOURCES particles/collide_test.cpp particles/forces_test.cpp particles/integrate_test.cpp particles/scene_test.cpp
+          particles/store_test.cpp particles/system_test.cpp
   DEPENDS kinema::particles)
 target_compile_definitions(kinema_particles_tests PRIVATE KINEMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

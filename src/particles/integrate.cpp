@@ -2,6 +2,8 @@
 // SPDX-FileCopyrightText: Kinema contributors
 #include "kinema/particles/integrate.h"
 
+#include "kinema/particles/noise.h"
+
 #include <array>
 #include <cmath>
 
@@ -10,11 +12,59 @@ namespace {
 
 constexpr std::array<const char*, 4> kNames = {"explicitEuler", "semiImplicitEuler", "velocityVerlet", "rk4"};
 
-struct Acceleration {
+// The fields' accelerations at x and time t (out of line: they are the heavy, rarer part of a law).
+void add_fields(const Forces& f, float x, float y, float z, double t, float& ax, float& ay, float& az) noexcept {
+  for (const Vortex& w : f.vortices) {
+    float n[3] = {w.axis.x, w.axis.y, w.axis.z};
+    const float nl = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if (!(nl > 0.0F)) continue;
+    n[0] /= nl, n[1] /= nl, n[2] /= nl;
+    const float ox = x - w.center.x, oy = y - w.center.y, oz = z - w.center.z;
+    const float along = ox * n[0] + oy * n[1] + oz * n[2];
+    const float rx = ox - along * n[0], ry = oy - along * n[1], rz = oz - along * n[2];
+    const float d = std::sqrt(rx * rx + ry * ry + rz * rz);
+    if (!(d > 1e-6F)) continue;
+    float fade = 1.0F;
+    if (w.radius > 0.0F) {
+      if (d >= w.radius) continue;
+      const float q = 1.0F - (d / w.radius) * (d / w.radius);
+      fade = q * q;
+    }
+    const float inv = fade / d;
+    // axis x r is tangential with length d.
+    const float tx = n[1] * rz - n[2] * ry, ty = n[2] * rx - n[0] * rz, tz = n[0] * ry - n[1] * rx;
+    ax += (w.strength * tx - w.pull * rx) * inv;
+    ay += (w.strength * ty - w.pull * ry) * inv;
+    az += (w.strength * tz - w.pull * rz) * inv;
+  }
+  for (const Attractor& p : f.attractors) {
+    const float dx = p.center.x - x, dy = p.center.y - y, dz = p.center.z - z;
+    const float d2 = dx * dx + dy * dy + dz * dz;
+    if (p.radius > 0.0F && d2 > p.radius * p.radius) continue;
+    const float s2 = d2 + p.softening * p.softening;
+    const float k = p.strength / (s2 * std::sqrt(s2));
+    ax += k * dx;
+    ay += k * dy;
+    az += k * dz;
+  }
+  const Turbulence& q = f.turbulence;
+  if (q.amplitude != 0.0F) {
+    const auto tf = static_cast<float>(t);
+    const float inv = 1.0F / q.scale;
+    const Vec3f c = curl_noise((x - q.scroll.x * tf) * inv, (y - q.scroll.y * tf) * inv, (z - q.scroll.z * tf) * inv);
+    ax += q.amplitude * c.x;
+    ay += q.amplitude * c.y;
+    az += q.amplitude * c.z;
+  }
+}
+
+struct Law {
   const Forces& f;
   bool drag;
-  // a(v) for a particle of inverse mass im; positions do not enter these forces.
-  void operator()(float im, float vx, float vy, float vz, float& ax, float& ay, float& az) const noexcept {
+  bool fields;
+  // a(x, v, t) for a particle of inverse mass im.
+  void operator()(float im, float x, float y, float z, float vx, float vy, float vz, double t, float& ax, float& ay,
+                  float& az) const noexcept {
     float fx = f.force.x, fy = f.force.y, fz = f.force.z;
     if (drag) {
       const float rx = vx - f.wind.x, ry = vy - f.wind.y, rz = vz - f.wind.z;
@@ -26,21 +76,17 @@ struct Acceleration {
     ax = f.gravity.x + fx * im;
     ay = f.gravity.y + fy * im;
     az = f.gravity.z + fz * im;
+    if (fields) add_fields(f, x, y, z, t, ax, ay, az);
   }
 };
 
 template <Integrator I>
-void step(ParticleStore& s, const Forces& forces, float dt, std::size_t begin, std::size_t end) noexcept {
-  float* px = s.column(Column::PositionX).data();
-  float* py = s.column(Column::PositionY).data();
-  float* pz = s.column(Column::PositionZ).data();
-  float* vx = s.column(Column::VelocityX).data();
-  float* vy = s.column(Column::VelocityY).data();
-  float* vz = s.column(Column::VelocityZ).data();
+void step(ParticleStore& s, const Forces& forces, float dt, double t, std::size_t begin, std::size_t end) noexcept {
+  const auto [px, py, pz, vx, vy, vz] = s.kinematics();
   float* age = s.column(Column::Age).data();
   const float* mass = s.column(Column::Mass).data();
-  const Acceleration accel{forces, forces.linear_drag != 0.0F || forces.quadratic_drag != 0.0F};
-  const bool uniform = !accel.drag && forces.force.x == 0.0F && forces.force.y == 0.0F && forces.force.z == 0.0F;
+  const Law accel{forces, forces.linear_drag != 0.0F || forces.quadratic_drag != 0.0F, forces.has_fields()};
+  const bool uniform = !accel.drag && !accel.fields && forces.force.x == 0.0F && forces.force.y == 0.0F && forces.force.z == 0.0F;
   if constexpr (I == Integrator::ExplicitEuler || I == Integrator::SemiImplicitEuler) {
     if (uniform) {
       // The same acceleration for every particle (gravity alone): one streaming loop per axis, no
@@ -66,10 +112,11 @@ void step(ParticleStore& s, const Forces& forces, float dt, std::size_t begin, s
       return;
     }
   }
+  const float h = 0.5F * dt;
   for (std::size_t i = begin; i < end; ++i) {
     const float im = 1.0F / mass[i];
     float ax, ay, az;
-    accel(im, vx[i], vy[i], vz[i], ax, ay, az);
+    accel(im, px[i], py[i], pz[i], vx[i], vy[i], vz[i], t, ax, ay, az);
     if constexpr (I == Integrator::ExplicitEuler) {
       px[i] += vx[i] * dt;
       py[i] += vy[i] * dt;
@@ -85,31 +132,30 @@ void step(ParticleStore& s, const Forces& forces, float dt, std::size_t begin, s
       py[i] += vy[i] * dt;
       pz[i] += vz[i] * dt;
     } else if constexpr (I == Integrator::VelocityVerlet) {
-      const float h = 0.5F * dt;
       px[i] += (vx[i] + ax * h) * dt;
       py[i] += (vy[i] + ay * h) * dt;
       pz[i] += (vz[i] + az * h) * dt;
       // a' at the new position, with the velocity predicted by a full Euler step (Heun's method on
       // v: second order with drag too; a half-step prediction would make it first order).
       float bx, by, bz;
-      accel(im, vx[i] + ax * dt, vy[i] + ay * dt, vz[i] + az * dt, bx, by, bz);
+      accel(im, px[i], py[i], pz[i], vx[i] + ax * dt, vy[i] + ay * dt, vz[i] + az * dt, t + dt, bx, by, bz);
       vx[i] += (ax + bx) * h;
       vy[i] += (ay + by) * h;
       vz[i] += (az + bz) * h;
     } else {
-      // RK4 on (x, v): the forces depend on v only, so x's slopes are the stage velocities.
-      const float h = 0.5F * dt;
+      // RK4 on (x, v): x' = v, v' = a(x, v, t); the stages' positions move by the stages' velocities.
+      const float x1 = px[i], y1 = py[i], z1 = pz[i];
       const float v1x = vx[i], v1y = vy[i], v1z = vz[i];
       const float a1x = ax, a1y = ay, a1z = az;
       const float v2x = v1x + a1x * h, v2y = v1y + a1y * h, v2z = v1z + a1z * h;
       float a2x, a2y, a2z;
-      accel(im, v2x, v2y, v2z, a2x, a2y, a2z);
+      accel(im, x1 + v1x * h, y1 + v1y * h, z1 + v1z * h, v2x, v2y, v2z, t + h, a2x, a2y, a2z);
       const float v3x = v1x + a2x * h, v3y = v1y + a2y * h, v3z = v1z + a2z * h;
       float a3x, a3y, a3z;
-      accel(im, v3x, v3y, v3z, a3x, a3y, a3z);
+      accel(im, x1 + v2x * h, y1 + v2y * h, z1 + v2z * h, v3x, v3y, v3z, t + h, a3x, a3y, a3z);
       const float v4x = v1x + a3x * dt, v4y = v1y + a3y * dt, v4z = v1z + a3z * dt;
       float a4x, a4y, a4z;
-      accel(im, v4x, v4y, v4z, a4x, a4y, a4z);
+      accel(im, x1 + v3x * dt, y1 + v3y * dt, z1 + v3z * dt, v4x, v4y, v4z, t + dt, a4x, a4y, a4z);
       const float w = dt / 6.0F;
       px[i] += (v1x + 2.0F * v2x + 2.0F * v3x + v4x) * w;
       py[i] += (v1y + 2.0F * v2y + 2.0F * v3y + v4y) * w;
@@ -133,32 +179,40 @@ std::optional<Integrator> integrator_from_string(std::string_view name) noexcept
   return std::nullopt;
 }
 
+Vec3f acceleration(const Forces& forces, float inv_mass, const Vec3f& x, const Vec3f& v, double t) noexcept {
+  const Law law{forces, forces.linear_drag != 0.0F || forces.quadratic_drag != 0.0F, forces.has_fields()};
+  Vec3f a;
+  law(inv_mass, x.x, x.y, x.z, v.x, v.y, v.z, t, a.x, a.y, a.z);
+  return a;
+}
+
 namespace {
-void integrate_range(ParticleStore& store, const Forces& forces, Integrator integrator, float h, int n, std::size_t begin,
-                     std::size_t end) noexcept {
+void integrate_range(ParticleStore& store, const Forces& forces, Integrator integrator, float h, int n, double t,
+                     std::size_t begin, std::size_t end) noexcept {
   // Every substep of a range before the next range: the particles do not interact, so this is the
   // same result as substep by substep over all particles, with the range kept in cache.
   for (int k = 0; k < n; ++k) {
+    const double tk = t + static_cast<double>(h) * k;
     switch (integrator) {
-      case Integrator::ExplicitEuler: step<Integrator::ExplicitEuler>(store, forces, h, begin, end); break;
-      case Integrator::SemiImplicitEuler: step<Integrator::SemiImplicitEuler>(store, forces, h, begin, end); break;
-      case Integrator::VelocityVerlet: step<Integrator::VelocityVerlet>(store, forces, h, begin, end); break;
-      case Integrator::Rk4: step<Integrator::Rk4>(store, forces, h, begin, end); break;
+      case Integrator::ExplicitEuler: step<Integrator::ExplicitEuler>(store, forces, h, tk, begin, end); break;
+      case Integrator::SemiImplicitEuler: step<Integrator::SemiImplicitEuler>(store, forces, h, tk, begin, end); break;
+      case Integrator::VelocityVerlet: step<Integrator::VelocityVerlet>(store, forces, h, tk, begin, end); break;
+      case Integrator::Rk4: step<Integrator::Rk4>(store, forces, h, tk, begin, end); break;
     }
   }
 }
 }  // namespace
 
 void integrate(ParticleStore& store, const Forces& forces, Integrator integrator, float dt, int substeps,
-               TaskSystem* tasks) noexcept {
+               TaskSystem* tasks, double t) noexcept {
   const int n = substeps < 1 ? 1 : substeps;
   const float h = dt / static_cast<float>(n);
   if (tasks == nullptr || tasks->thread_count() < 2 || store.size() < 65536) {
-    integrate_range(store, forces, integrator, h, n, 0, store.size());
+    integrate_range(store, forces, integrator, h, n, t, 0, store.size());
     return;
   }
   tasks->parallel_for(store.size(), 32768, [&](std::size_t begin, std::size_t end) {
-    integrate_range(store, forces, integrator, h, n, begin, end);
+    integrate_range(store, forces, integrator, h, n, t, begin, end);
   });
 }
 

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 
 #include "kinema/particles/frame_io.h"
 
@@ -12,7 +14,7 @@ namespace kinema::particles {
 namespace {
 
 TEST(SceneJson, ReadsEveryShippedScene) {
-  for (const char* name : {"fire", "fountain", "lecture-euler"}) {
+  for (const char* name : {"cloth", "fire", "fireworks", "fountain", "lecture-euler", "rope", "snow"}) {
     auto scene = read_scene_file(std::string(KINEMA_SOURCE_DIR "/scenes/") + name + ".json");
     ASSERT_TRUE(scene) << scene.error().message;
     EXPECT_TRUE(ParticleSystem::create(scene->system)) << name;
@@ -40,11 +42,40 @@ TEST(SceneJson, NamesTheJsonPathOfABadField) {
   EXPECT_EQ(error(R"({"emitters": [{"speed": [1]}]})"), "emitters[0].speed: expected a number, [mean, variance] or {\"mean\", \"variance\"}, found [1]");
   EXPECT_EQ(error(R"({"emitters": [{"shape": "torus"}]})").rfind("emitters[0].shape: expected point, line", 0), 0u);
   EXPECT_EQ(error(R"({"forces": {"gravity": [0, -9.81]}})"), "forces.gravity: expected [x, y, z], found [0,-9.81]");
-  EXPECT_EQ(error(R"({"planes": [{"restitution": 2}]})"), "planes[0].restitution: expected 0 to 1, found 2");
+  EXPECT_EQ(error(R"({"colliders": [{"restitution": 2}]})"), "colliders[0].restitution: expected 0 to 1, found 2");
   EXPECT_EQ(error(R"({"capacity": 1e12})"), "capacity: expected an integer from 1 to 67108864, found 1000000000000.0");
   EXPECT_EQ(error(R"({"integrator": "leapfrog"})").rfind("integrator: expected explicitEuler", 0), 0u);
   EXPECT_EQ(error(R"({"emiters": []})"), "emiters: not a field here (a misspelling?)");
   EXPECT_EQ(error("{").rfind("not valid JSON", 0), 0u);
+  EXPECT_EQ(error(R"({"forces": {"vortices": [{"axis": [0, 0, 0]}]}})"), "forces.vortices[0]: expected a finite centre and a non-zero axis");
+  EXPECT_EQ(error(R"({"forces": {"turbulence": {"amplitude": 1, "scale": 0}}})"), "forces.turbulence.scale: expected > 0, found 0");
+  EXPECT_EQ(error(R"({"colliders": [{"shape": "mesh", "mesh": {"vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "triangles": [[0, 1, 3]]}}]})"),
+            "colliders[0].mesh.triangles[0][2]: expected a vertex index below 3, found 3");
+  EXPECT_EQ(error(R"({"colliders": [{"shape": "mesh"}]})"), "colliders[0].mesh: missing (a mesh collider needs one)");
+  EXPECT_EQ(error(R"({"colliders": [{"shape": "cylinder"}]})"), "colliders[0].shape: expected plane, sphere, box or mesh, found \"cylinder\"");
+  EXPECT_EQ(error(R"({"emitters": [{"subEmitters": [{"emitters": [4]}]}]})"), "emitters[0].subEmitters[0].emitters: no emitter 4 (there are 1)");
+  EXPECT_EQ(error(R"({"ropes": [{"segments": 0}]})"), "ropes[0].segments: expected an integer from 1 to 100000, found 0");
+  EXPECT_EQ(error(R"({"capacity": 10, "cloths": [{"columns": 4, "rows": 4}]})"), "capacity: the ropes and cloths need 16 particles, found 10");
+  EXPECT_EQ(error(R"({"cloths": [{"pin": "top"}]})"), "cloths[0].pin: expected none, corners or edge, found \"top\"");
+  EXPECT_EQ(error(R"({"render": {"blending": "screen"}})"), "render.blending: expected one of normal, additive, found \"screen\"");
+  EXPECT_EQ(error(R"({"emitters": [{"shape": "mesh"}]})"), "emitters[0].mesh: a mesh emitter needs a mesh");
+}
+
+TEST(SceneJson, ReadsMeshesFromObjFilesBesideTheScene) {
+  const std::string dir = ::testing::TempDir() + "/kinema_scene_mesh";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/wall.obj") << "v 1 -5 -5\nv 1 5 -5\nv 1 5 5\nv 1 -5 5\nf 1 2 3 4\n";
+  std::ofstream(dir + "/scene.json") << R"({"forces": {"gravity": [0, 0, 0]},
+    "emitters": [{"direction": [1, 0, 0], "speed": 300, "bursts": [{"time": 0, "count": 10}], "spread": 0.2}],
+    "colliders": [{"shape": "mesh", "mesh": {"obj": "wall.obj", "scale": 2, "position": [-1, 0, 0]}}]})";
+  auto scene = read_scene_file(dir + "/scene.json");
+  ASSERT_TRUE(scene) << scene.error().message;
+  auto system = ParticleSystem::create(scene->system).value();
+  ASSERT_TRUE(system.step(0.1F));  // 30 m in a step, through a wall at x = 2 x 1 - 1 = 1
+  for (float x : system.store().column(Column::PositionX)) EXPECT_LT(x, 1.0F);
+  std::ofstream(dir + "/bad.json") << R"({"colliders": [{"shape": "mesh", "mesh": {"obj": "missing.obj"}}]})";
+  EXPECT_EQ(read_scene_file(dir + "/bad.json").error().message,
+            dir + "/bad.json: colliders[0].mesh.obj: " + dir + "/missing.obj: cannot open the file");
 }
 
 // Colour, alpha and size over life are anim tracks over the normalised age: a particle half-way

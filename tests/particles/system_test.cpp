@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: Kinema contributors
 #include "kinema/particles/system.h"
+#include "particles/make_system.h"
 
 #include <gtest/gtest.h>
 
@@ -9,12 +10,6 @@
 namespace kinema::particles {
 namespace {
 
-ParticleSystem make(SystemDesc d) {
-  auto s = ParticleSystem::create(std::move(d));
-  EXPECT_TRUE(s) << (s ? "" : s.error().message);
-  return s ? std::move(*s) : ParticleSystem{};
-}
-
 TEST(ParticleSystem, EmitsAtItsRateAndItsBursts) {
   SystemDesc d;
   Emitter e;
@@ -22,7 +17,7 @@ TEST(ParticleSystem, EmitsAtItsRateAndItsBursts) {
   e.lifetime = {100.0F, 0.0F};
   e.bursts = {{0.5F, 40}};
   d.emitters = {e};
-  ParticleSystem s = make(d);
+  ParticleSystem s = make_system(d);
   for (int i = 0; i < 60; ++i) ASSERT_TRUE(s.step(1.0F / 60.0F));
   // 100 per second for one second, plus the burst (fractions carried: at most one short).
   EXPECT_NEAR(static_cast<double>(s.store().size()), 140.0, 1.0);
@@ -39,9 +34,9 @@ TEST(ParticleSystem, RepeatsExactlyWithTheSameSeed) {
   e.lifetime = {1.0F, 0.5F};
   d.emitters = {e};
   d.forces.linear_drag = 0.2F;
-  ParticleSystem a = make(d), b = make(d);
+  ParticleSystem a = make_system(d), b = make_system(d);
   d.seed = 2;
-  ParticleSystem c = make(d);
+  ParticleSystem c = make_system(d);
   for (int i = 0; i < 120; ++i) {
     ASSERT_TRUE(a.step(1.0F / 60.0F));
     ASSERT_TRUE(b.step(1.0F / 60.0F));
@@ -68,7 +63,7 @@ TEST(ParticleSystem, DrawsDirectionsInsideTheSpreadAndPointsInsideTheShape) {
   d.emitters = {e};
   d.capacity = 5000;
   d.forces.gravity = {0, 0, 0};
-  ParticleSystem s = make(d);
+  ParticleSystem s = make_system(d);
   ASSERT_TRUE(s.step(1e-6F));
   const auto& st = s.store();
   ASSERT_EQ(st.size(), 5000u);
@@ -92,8 +87,8 @@ TEST(ParticleSystem, BouncesOffAPlaneWithRestitutionAndNeverPassesIt) {
   e.lifetime = {100.0F, 0.0F};
   e.bursts = {{0.0F, 1}};
   d.emitters = {e};
-  d.planes = {PlaneCollider{{0, 1, 0}, 0.0F, 0.5F, 0.0F, PlaneCollider::Response::Bounce}};
-  ParticleSystem s = make(d);
+  d.colliders = {Collider{}};
+  ParticleSystem s = make_system(d);
   float lowest = 1.0F, top_after = 0.0F;
   bool bounced = false;
   for (int i = 0; i < 600; ++i) {
@@ -116,7 +111,7 @@ TEST(ParticleSystem, StopsWithAMessageWhenItBlowsUp) {
   e.bursts = {{0.0F, 3}};
   d.emitters = {e};
   d.forces.gravity = {0.0F, 1e9F, 0.0F};
-  ParticleSystem s = make(d);
+  ParticleSystem s = make_system(d);
   auto r = s.step(0.1F);
   ASSERT_FALSE(r);
   EXPECT_NE(r.error().message.find("step 1"), std::string::npos) << r.error().message;
@@ -132,8 +127,10 @@ TEST(ParticleSystem, RefusesABadDescriptionNamingTheField) {
   ASSERT_FALSE(s);
   EXPECT_EQ(s.error().message, "emitters[0].lifetime.mean: expected > 0, found -1");
   d.emitters[0].lifetime = {1.0F, 0.0F};
-  d.planes = {PlaneCollider{{0, 0, 0}}};
-  EXPECT_EQ(ParticleSystem::create(d).error().message, "planes[0].normal: expected a non-zero finite vector");
+  Collider zero;
+  zero.normal = {0, 0, 0};
+  d.colliders = {zero};
+  EXPECT_EQ(ParticleSystem::create(d).error().message, "colliders[0].normal: expected a non-zero finite vector");
 }
 
 }  // namespace

@@ -119,6 +119,16 @@ export interface ParticleWorld extends EmbindObject {
   /** A column ('position_x', 'velocity_y', 'color_r', 'color_a', 'size', ...) as a view of capacity()
    *  floats over wasm memory, live particles first; null for an unknown name. */
   column(name: string): Float32Array | null;
+  /** The scene's drawing hints as JSON: {"blending": "normal" | "additive", "sprite": ..., "springs": boolean}. */
+  render(): string;
+  /** The springs as pairs of particle indices (an index buffer for line segments), until the next load. */
+  springs(): Uint32Array;
+  /** Live particle indices from far to near along the view direction (for alpha blending), until the next call. */
+  depthOrder(ex: number, ey: number, ez: number, fx: number, fy: number, fz: number): Uint32Array;
+  /** Moves particle i to (x, y, z) at rest (drag a pinned corner); false for no such particle. */
+  place(i: number, x: number, y: number, z: number): boolean;
+  /** The indices of pinned particles (ropes' and cloths' fixed points). */
+  pinned(): Uint32Array;
 }
 
 export interface KinemaModule {

@@ -34,7 +34,7 @@ const state = {
   gravity: -9.81,
   drag: base.forces.linearDrag as number,
   wind: 0,
-  restitution: (base.planes?.[0]?.restitution ?? 0.3) as number,
+  restitution: (base.colliders?.[0]?.restitution ?? 0.3) as number,
   pointScale: 1,
 };
 
@@ -49,7 +49,7 @@ function fromScene(): void {
   state.gravity = base.forces.gravity[1];
   state.drag = base.forces.linearDrag ?? 0;
   state.wind = base.forces.wind?.[0] ?? 0;
-  state.restitution = base.planes?.[0]?.restitution ?? 0.3;
+  state.restitution = base.colliders?.[0]?.restitution ?? 0.3;
 }
 fromScene();
 
@@ -68,7 +68,7 @@ function sceneJson(): string {
   s.forces.gravity = [0, state.gravity, 0];
   s.forces.linearDrag = state.drag;
   s.forces.wind = [state.wind, 0, 0];
-  if (s.planes?.[0]) s.planes[0].restitution = state.restitution;
+  if (s.colliders?.[0]) s.colliders[0].restitution = state.restitution;
   return JSON.stringify(s);
 }
 

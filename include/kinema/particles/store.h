@@ -29,6 +29,11 @@ enum class Column : std::uint8_t {
   Count
 };
 
+/// Raw pointers to the six position and velocity columns (valid until particles are added or removed).
+struct Kinematics {
+  float *px, *py, *pz, *vx, *vy, *vz;
+};
+
 class ParticleStore {
  public:
   /// A store for at most `capacity` particles (1 .. 2^28).
@@ -53,6 +58,10 @@ class ParticleStore {
   [[nodiscard]] std::span<const float> column(Column c) const noexcept { return column(static_cast<std::size_t>(c)); }
   [[nodiscard]] std::span<float> column(std::size_t index) noexcept { return {columns_[index].data(), size_}; }
   [[nodiscard]] std::span<const float> column(std::size_t index) const noexcept { return {columns_[index].data(), size_}; }
+  [[nodiscard]] Kinematics kinematics() noexcept {
+    return {column(Column::PositionX).data(), column(Column::PositionY).data(), column(Column::PositionZ).data(),
+            column(Column::VelocityX).data(), column(Column::VelocityY).data(), column(Column::VelocityZ).data()};
+  }
   /// The whole allocation of a column (capacity() floats), for views that outlive a frame's size.
   [[nodiscard]] const float* column_data(std::size_t index) const noexcept { return columns_[index].data(); }
 
