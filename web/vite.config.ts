@@ -24,6 +24,7 @@ export default defineConfig({
         curves: resolve(import.meta.dirname, 'curves.html'),
         animation: resolve(import.meta.dirname, 'animation.html'),
         particles: resolve(import.meta.dirname, 'particles.html'),
+        integrators: resolve(import.meta.dirname, 'integrators.html'),
       },
     },
   },

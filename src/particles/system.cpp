@@ -658,18 +658,24 @@ Status ParticleSystem::step(float dt) {
     }
     emit(k, n + burst);
   }
-  if (previous_column_ >= 0) {
-    for (int c = 0; c < 3; ++c) {
-      const auto from = store_.column(static_cast<Column>(static_cast<int>(Column::PositionX) + c));
-      std::copy(from.begin(), from.end(), store_.column(static_cast<std::size_t>(previous_column_ + c)).begin());
+  // Particles coupled by springs collide at every substep: a cloth must not sink into a ball between
+  // collision tests, or its neighbours end up on both sides of it. Free particles collide once per step.
+  const int rounds = coupled_path_ ? desc_.substeps : 1;
+  const float h = dt / static_cast<float>(rounds);
+  for (int k = 0; k < rounds; ++k) {
+    if (previous_column_ >= 0) {
+      for (int c = 0; c < 3; ++c) {
+        const auto from = store_.column(static_cast<Column>(static_cast<int>(Column::PositionX) + c));
+        std::copy(from.begin(), from.end(), store_.column(static_cast<std::size_t>(previous_column_ + c)).begin());
+      }
     }
+    if (coupled_path_) {
+      coupled_.step(store_, desc_.forces, network_, desc_.user_forces, desc_.integrator, h, 1, time_ + static_cast<double>(h) * k);
+    } else {
+      integrate(store_, desc_.forces, desc_.integrator, dt, desc_.substeps, nullptr, time_);
+    }
+    collide();
   }
-  if (coupled_path_) {
-    coupled_.step(store_, desc_.forces, network_, desc_.user_forces, desc_.integrator, dt, desc_.substeps, time_);
-  } else {
-    integrate(store_, desc_.forces, desc_.integrator, dt, desc_.substeps, nullptr, time_);
-  }
-  collide();
   // Health: a NaN or a runaway speed stops the run with a message instead of writing garbage.
   const auto [px, py, pz, vx, vy, vz] = store_.kinematics();
   const float limit2 = desc_.max_speed * desc_.max_speed;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -30,6 +31,32 @@ TEST(SceneJson, TheLecturesSceneGivesTheLecturesSteps) {
     ASSERT_TRUE(system.step(scene->dt));
     EXPECT_NEAR(system.store().column(Column::PositionX)[0], e[0], 1e-6);
     EXPECT_NEAR(system.store().column(Column::PositionY)[0], e[1], 2e-6);
+  }
+}
+
+// The cloth falls onto a ball: collisions at every substep keep it whole (tested once per frame,
+// neighbours sank into the ball between tests, came out on opposite sides and tore the cloth apart).
+TEST(SceneJson, TheClothSceneDrapesOverTheBallWithoutTearing) {
+  auto scene = read_scene_file(KINEMA_SOURCE_DIR "/scenes/cloth.json");
+  ASSERT_TRUE(scene) << scene.error().message;
+  auto system = ParticleSystem::create(scene->system).value();
+  for (int f = 0; f < 150; ++f) ASSERT_TRUE(system.step(scene->dt));
+  const auto& st = system.store();
+  const Collider& ball = scene->system.colliders[0];
+  int resting = 0;
+  for (std::size_t i = 0; i < st.size(); ++i) {
+    const float dx = st.column(Column::PositionX)[i] - ball.center.x, dy = st.column(Column::PositionY)[i] - ball.center.y;
+    const float dz = st.column(Column::PositionZ)[i] - ball.center.z;
+    const float d = std::sqrt(dx * dx + dy * dy + dz * dz);
+    EXPECT_GE(d, ball.radius) << i;
+    resting += d < ball.radius + 0.01F;
+  }
+  EXPECT_GT(resting, 10);
+  for (const Spring& sp : system.springs().springs) {
+    const float dx = st.column(Column::PositionX)[sp.b] - st.column(Column::PositionX)[sp.a];
+    const float dy = st.column(Column::PositionY)[sp.b] - st.column(Column::PositionY)[sp.a];
+    const float dz = st.column(Column::PositionZ)[sp.b] - st.column(Column::PositionZ)[sp.a];
+    ASSERT_LT(std::sqrt(dx * dx + dy * dy + dz * dz), 1.25F * sp.rest);
   }
 }
 

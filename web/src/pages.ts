@@ -24,6 +24,12 @@ export const pages: StudioPage[] = [
     href: 'particles.html',
     title: 'Particle systems',
     summary:
-      'A fountain of point masses under gravity and drag, bouncing off the floor: pick the integrator (the lecture\'s explicit Euler, semi-implicit Euler, Verlet, RK4) and the time step, and change the emitter and forces live. The particles are drawn straight from the engine\'s memory.',
+      'A fountain, fire, fireworks with sub-emitters, snow blown by wind and curl-noise turbulence onto a box and a ball, a rope and a cloth on springs (drag their pinned points): pick the integrator and the time step and change every number of the scene live. Sprites are drawn straight from the engine\'s memory, additive or sorted back to front.',
+  },
+  {
+    href: 'integrators.html',
+    title: 'Integrators side by side',
+    summary:
+      'The lecture\'s projectile (0.1 kg, v0 = (1, 2) m/s, F = (0, -10) N, dt = 0.1 s) with explicit Euler, semi-implicit Euler, Verlet and RK4 against the exact path, the first steps in a table and the error against dt on log axes, with and without drag.',
   },
 ];

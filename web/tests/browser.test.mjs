@@ -234,6 +234,24 @@ test('CSS easing and steps() agree with Chromium\'s own CSS animations', async (
   await page.close();
 });
 
+// Counts pixels of the 3D view that are 'blue' (water) or 'bright' (anything drawn over the background).
+async function countPixels(page, kind) {
+  return page.evaluate((k) => {
+    const c = document.querySelector('#view canvas');
+    const g = document.createElement('canvas');
+    g.width = c.width;
+    g.height = c.height;
+    const ctx = g.getContext('2d');
+    ctx.drawImage(c, 0, 0);
+    const d = ctx.getImageData(0, 0, g.width, g.height).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) {
+      if (k === 'blue' ? d[i + 2] > 120 && d[i + 2] > d[i] + 40 : d[i] + d[i + 1] + d[i + 2] > 200) n++;
+    }
+    return n;
+  }, kind);
+}
+
 test('the particle page simulates the fountain and draws every live particle', async () => {
   const { page, problems } = await open('particles.html?autoplay=0');
   const r = await page.evaluate(() => {
@@ -249,18 +267,7 @@ test('the particle page simulates the fountain and draws every live particle', a
   const top = await page.evaluate(() => Math.max(...window.__studio.world.column('position_y').slice(0, window.__studio.particleCount())));
   assert.ok(top > 2, `the fountain reaches ${top} m`);
   // Something was drawn: the canvas is not all background.
-  const lit = await page.evaluate(() => {
-    const c = document.querySelector('#view canvas');
-    const g = document.createElement('canvas');
-    g.width = c.width;
-    g.height = c.height;
-    const ctx = g.getContext('2d');
-    ctx.drawImage(c, 0, 0);
-    const d = ctx.getImageData(0, 0, g.width, g.height).data;
-    let n = 0;
-    for (let i = 0; i < d.length; i += 4) if (d[i + 2] > 120 && d[i + 2] > d[i] + 40) n++;
-    return n;
-  });
+  const lit = await countPixels(page, 'blue');
   assert.ok(lit > 500, `${lit} blue pixels`);
   await page.screenshot({ path: path.join(shots, 'particles-fountain.png') });
   assert.deepEqual(problems, []);
@@ -287,6 +294,111 @@ test('the fire scene colours and grows its particles over their lives', async ()
   assert.ok(r.young > 0.5 && r.old < 0.2, `green falls over life: ${r.young} young, ${r.old} old`);
   await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
   await page.screenshot({ path: path.join(shots, 'particles-fire.png') });
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('every particle scene runs for 100 frames and draws its particles with a clean console', async () => {
+  const { page, problems } = await open('particles.html?autoplay=0');
+  for (const name of ['fountain', 'fire', 'fireworks', 'snow', 'rope', 'cloth']) {
+    const r = await page.evaluate((n) => {
+      window.__studio.show(n);
+      const error = window.__studio.step(100);
+      window.__studio.render();
+      return { error, count: window.__studio.particleCount(), drawn: window.__studio.drawCount() };
+    }, name);
+    assert.equal(r.error, '', name);
+    assert.ok(r.count > 0, `${name}: ${r.count} particles`);
+    assert.equal(r.drawn, r.count, `${name}: every live particle is drawn`);
+    const lit = await countPixels(page, 'bright');
+    assert.ok(lit > 100, `${name}: ${lit} bright pixels`);
+    await page.screenshot({ path: path.join(shots, `particles-${name}.png`) });
+  }
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('fireworks burst into sparks where their rockets die (sub-emitters)', async () => {
+  const { page, problems } = await open('particles.html?autoplay=0&scene=fireworks');
+  const r = await page.evaluate(() => {
+    const error = window.__studio.step(100);  // the first rocket lives 1.05 to 1.45 s
+    const w = window.__studio.world;
+    const n = w.size();
+    const emitter = w.column('emitter').slice(0, n);
+    const y = w.column('position_y').slice(0, n);
+    const sparks = [0, 0, 0, 0];
+    let high = 0;
+    for (let i = 0; i < n; i++) {
+      sparks[emitter[i]]++;
+      if (emitter[i] > 0 && y[i] > 8) high++;
+    }
+    return { error, sparks, high };
+  });
+  assert.equal(r.error, '');
+  assert.ok(r.sparks[1] + r.sparks[2] + r.sparks[3] >= 400, `sparks ${r.sparks}`);
+  assert.ok(r.high > 100, `${r.high} sparks high in the sky, where the rocket died`);
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('snow sticks to the ground and the box, drawn sorted back to front', async () => {
+  const { page, problems } = await open('particles.html?autoplay=0&scene=snow');
+  const r = await page.evaluate(() => {
+    const error = window.__studio.step(420);
+    window.__studio.render();
+    const w = window.__studio.world;
+    const n = w.size();
+    const x = w.column('position_x'), y = w.column('position_y'), vy = w.column('velocity_y');
+    let ground = 0, box = 0;
+    for (let i = 0; i < n; i++) {
+      if (y[i] < 0.001 && vy[i] === 0) ground++;
+      if (Math.abs(y[i] - 0.8) < 0.001 && Math.abs(x[i] - 0.5) < 0.9 && vy[i] === 0) box++;
+    }
+    return { error, ground, box, sorted: window.__studio.sorted() };
+  });
+  assert.equal(r.error, '');
+  assert.ok(r.ground > 100, `${r.ground} flakes on the ground`);
+  assert.ok(r.box > 5, `${r.box} flakes on the box`);
+  assert.ok(r.sorted, 'alpha-blended sprites are sorted');
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('the rope and the cloth draw their springs, and a pinned point follows the mouse', async () => {
+  const { page, problems } = await open('particles.html?autoplay=0&scene=rope');
+  assert.equal(await page.evaluate(() => window.__studio.springLines()), 40 + 39, 'structural and bend springs');
+  await page.evaluate(() => window.__studio.step(30));
+  await page.evaluate(() => window.__studio.render());
+  const before = await page.evaluate(() => [window.__studio.world.column('position_x')[0], window.__studio.world.column('position_y')[0]]);
+  assert.deepEqual(before.map((v) => Math.round(v * 1000) / 1000), [-1.6, 2.6], 'the pinned end has not moved');
+  const [sx, sy] = await page.evaluate(() => window.__studio.screenOf(0));
+  await page.mouse.move(sx, sy);
+  await page.mouse.down();
+  await page.mouse.move(sx + 60, sy + 40, { steps: 4 });
+  await page.mouse.up();
+  const after = await page.evaluate(() => [window.__studio.world.column('position_x')[0], window.__studio.world.column('position_y')[0]]);
+  assert.ok(after[0] > before[0] + 0.2 && after[1] < before[1] - 0.1, `dragged to ${after}`);
+  await page.evaluate(() => window.__studio.show('cloth'));
+  // 24 x 24: structural 2 x 24 x 23, shear 2 x 23 x 23, bend 2 x 24 x 22.
+  assert.equal(await page.evaluate(() => window.__studio.springLines()), 1104 + 1058 + 1056);
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('the integrators page shows the lecture\'s steps and each integrator\'s order', async () => {
+  const { page, problems } = await open('integrators.html');
+  const cells = await page.evaluate(() =>
+    [1, 2, 3].map((k) => document.querySelector(`td[data-integrator="explicitEuler"][data-step="${k}"]`).textContent));
+  assert.deepEqual(cells, ['(0.1, 0.2)', '(0.2, -0.6)', '(0.3, -2.4)']);
+  const orders = await page.evaluate(() => {
+    window.__studio.state.drag = 0.3;
+    window.__studio.recompute();
+    return ['explicitEuler', 'semiImplicitEuler', 'velocityVerlet', 'rk4'].map((n) => window.__studio.order(n));
+  });
+  assert.ok(Math.abs(orders[0] - 1) < 0.15 && Math.abs(orders[1] - 1) < 0.15, `Euler orders ${orders}`);
+  assert.ok(Math.abs(orders[2] - 2) < 0.2, `Verlet order ${orders[2]}`);
+  assert.ok(orders[3] > 3.5, `RK4 order ${orders[3]}`);
+  await page.screenshot({ path: path.join(shots, 'integrators.png') });
   assert.deepEqual(problems, []);
   await page.close();
 });
