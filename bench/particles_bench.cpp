@@ -50,6 +50,7 @@ BENCHMARK(GravityRk4)->Args({1 << 20, 1});
 void FountainStep(benchmark::State& state) {
   auto scene = read_scene_file(KINEMA_SOURCE_DIR "/scenes/fountain.json").value();
   scene.system.capacity = 200000;
+  scene.system.threads = static_cast<int>(state.range(0));
   scene.system.emitters[0].rate *= 30.0F;
   auto system = ParticleSystem::create(scene.system).value();
   for (int i = 0; i < 150; ++i) (void)system.step(scene.dt);
@@ -61,7 +62,7 @@ void FountainStep(benchmark::State& state) {
   state.SetItemsProcessed(stepped);
   state.counters["particles"] = static_cast<double>(system.store().size());
 }
-BENCHMARK(FountainStep);
+BENCHMARK(FountainStep)->Arg(1)->Arg(2);
 
 }  // namespace
 

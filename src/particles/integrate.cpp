@@ -58,62 +58,80 @@ void add_fields(const Forces& f, float x, float y, float z, double t, float& ax,
   }
 }
 
+// The force law with its cases fixed at compile time, so that the loops below have no branch per
+// particle and vectorise when no field (a call into add_fields) is involved.
+template <bool Drag, bool Fields>
 struct Law {
+  // Copies of the constants, not a reference to Forces: stores into the columns could alias a
+  // reference, which would make the compiler reload them every particle and not vectorise.
+  explicit Law(const Forces& forces)
+      : f(forces),
+        g{forces.gravity.x, forces.gravity.y, forces.gravity.z},
+        force{forces.force.x, forces.force.y, forces.force.z},
+        wind{forces.wind.x, forces.wind.y, forces.wind.z},
+        linear(forces.linear_drag),
+        quadratic(forces.quadratic_drag) {}
   const Forces& f;
-  bool drag;
-  bool fields;
+  float g[3], force[3], wind[3], linear, quadratic;
   // a(x, v, t) for a particle of inverse mass im.
   void operator()(float im, float x, float y, float z, float vx, float vy, float vz, double t, float& ax, float& ay,
                   float& az) const noexcept {
-    float fx = f.force.x, fy = f.force.y, fz = f.force.z;
-    if (drag) {
-      const float rx = vx - f.wind.x, ry = vy - f.wind.y, rz = vz - f.wind.z;
-      const float k = f.linear_drag + f.quadratic_drag * std::sqrt(rx * rx + ry * ry + rz * rz);
+    float fx = force[0], fy = force[1], fz = force[2];
+    if constexpr (Drag) {
+      const float rx = vx - wind[0], ry = vy - wind[1], rz = vz - wind[2];
+      const float k = linear + quadratic * std::sqrt(rx * rx + ry * ry + rz * rz);
       fx -= k * rx;
       fy -= k * ry;
       fz -= k * rz;
     }
-    ax = f.gravity.x + fx * im;
-    ay = f.gravity.y + fy * im;
-    az = f.gravity.z + fz * im;
-    if (fields) add_fields(f, x, y, z, t, ax, ay, az);
+    ax = g[0] + fx * im;
+    ay = g[1] + fy * im;
+    az = g[2] + fz * im;
+    if constexpr (Fields) add_fields(f, x, y, z, t, ax, ay, az);
+    (void)x, (void)y, (void)z, (void)t;
   }
 };
 
 template <Integrator I>
-void step(ParticleStore& s, const Forces& forces, float dt, double t, std::size_t begin, std::size_t end) noexcept {
-  const auto [px, py, pz, vx, vy, vz] = s.kinematics();
-  float* age = s.column(Column::Age).data();
-  const float* mass = s.column(Column::Mass).data();
-  const Law accel{forces, forces.linear_drag != 0.0F || forces.quadratic_drag != 0.0F, forces.has_fields()};
-  const bool uniform = !accel.drag && !accel.fields && forces.force.x == 0.0F && forces.force.y == 0.0F && forces.force.z == 0.0F;
+void uniform_kernel(float* __restrict p, float* __restrict v, float a, float dt, std::size_t n) noexcept {
+  for (std::size_t i = 0; i < n; ++i) {
+    if constexpr (I == Integrator::ExplicitEuler) {
+      p[i] += v[i] * dt;
+      v[i] += a * dt;
+    } else {
+      v[i] += a * dt;
+      p[i] += v[i] * dt;
+    }
+  }
+}
+
+template <Integrator I>
+bool uniform_step(ParticleStore& s, const Forces& forces, float dt, std::size_t begin, std::size_t end) noexcept {
+  const bool uniform = forces.linear_drag == 0.0F && forces.quadratic_drag == 0.0F && !forces.has_fields() && forces.force.x == 0.0F &&
+                       forces.force.y == 0.0F && forces.force.z == 0.0F;
   if constexpr (I == Integrator::ExplicitEuler || I == Integrator::SemiImplicitEuler) {
     if (uniform) {
       // The same acceleration for every particle (gravity alone): one streaming loop per axis, no
       // mass read, vectorised; the same arithmetic per particle as the general loop below.
+      const auto [px, py, pz, vx, vy, vz] = s.kinematics();
       const float g[3] = {forces.gravity.x, forces.gravity.y, forces.gravity.z};
       float* p[3] = {px, py, pz};
       float* v[3] = {vx, vy, vz};
-      for (int axis = 0; axis < 3; ++axis) {
-        float* __restrict pa = p[axis];
-        float* __restrict va = v[axis];
-        const float a = g[axis] + 0.0F;
-        for (std::size_t i = begin; i < end; ++i) {
-          if constexpr (I == Integrator::ExplicitEuler) {
-            pa[i] += va[i] * dt;
-            va[i] += a * dt;
-          } else {
-            va[i] += a * dt;
-            pa[i] += va[i] * dt;
-          }
-        }
-      }
-      for (std::size_t i = begin; i < end; ++i) age[i] += dt;
-      return;
+      for (int axis = 0; axis < 3; ++axis) uniform_kernel<I>(p[axis] + begin, v[axis] + begin, g[axis] + 0.0F, dt, end - begin);
+      return true;
     }
   }
+  return false;
+}
+
+// The loop over n particles; restrict on parameters (GCC honours it there, not on locals) lets it
+// vectorise without run-time alias checks.
+template <Integrator I, bool Drag, bool Fields>
+void general_kernel(float* __restrict px, float* __restrict py, float* __restrict pz, float* __restrict vx, float* __restrict vy,
+                    float* __restrict vz, const float* __restrict mass, const Law<Drag, Fields>& accel, float dt, double t,
+                    std::size_t n) noexcept {
   const float h = 0.5F * dt;
-  for (std::size_t i = begin; i < end; ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
     const float im = 1.0F / mass[i];
     float ax, ay, az;
     accel(im, px[i], py[i], pz[i], vx[i], vy[i], vz[i], t, ax, ay, az);
@@ -164,7 +182,27 @@ void step(ParticleStore& s, const Forces& forces, float dt, double t, std::size_
       vy[i] += (a1y + 2.0F * a2y + 2.0F * a3y + a4y) * w;
       vz[i] += (a1z + 2.0F * a2z + 2.0F * a3z + a4z) * w;
     }
-    age[i] += dt;
+  }
+}
+
+template <Integrator I, bool Drag, bool Fields>
+void general_step(ParticleStore& s, const Forces& forces, float dt, double t, std::size_t begin, std::size_t end) noexcept {
+  const Kinematics k = s.kinematics();
+  const Law<Drag, Fields> accel(forces);
+  general_kernel<I, Drag, Fields>(k.px + begin, k.py + begin, k.pz + begin, k.vx + begin, k.vy + begin, k.vz + begin,
+                                  s.column(Column::Mass).data() + begin, accel, dt, t, end - begin);
+}
+
+template <Integrator I>
+void step(ParticleStore& s, const Forces& forces, float dt, double t, std::size_t begin, std::size_t end) noexcept {
+  if (uniform_step<I>(s, forces, dt, begin, end)) return;
+  const bool drag = forces.linear_drag != 0.0F || forces.quadratic_drag != 0.0F;
+  if (forces.has_fields()) {
+    if (drag) general_step<I, true, true>(s, forces, dt, t, begin, end);
+    else general_step<I, false, true>(s, forces, dt, t, begin, end);
+  } else {
+    if (drag) general_step<I, true, false>(s, forces, dt, t, begin, end);
+    else general_step<I, false, false>(s, forces, dt, t, begin, end);
   }
 }
 
@@ -180,15 +218,16 @@ std::optional<Integrator> integrator_from_string(std::string_view name) noexcept
 }
 
 Vec3f acceleration(const Forces& forces, float inv_mass, const Vec3f& x, const Vec3f& v, double t) noexcept {
-  const Law law{forces, forces.linear_drag != 0.0F || forces.quadratic_drag != 0.0F, forces.has_fields()};
+  // Drag and fields both on: the same arithmetic as the specialised laws (zero drag adds zero).
   Vec3f a;
+  const Law<true, true> law(forces);
   law(inv_mass, x.x, x.y, x.z, v.x, v.y, v.z, t, a.x, a.y, a.z);
   return a;
 }
 
 namespace {
-void integrate_range(ParticleStore& store, const Forces& forces, Integrator integrator, float h, int n, double t,
-                     std::size_t begin, std::size_t end) noexcept {
+void substeps_of_range(ParticleStore& store, const Forces& forces, Integrator integrator, float h, int n, double t,
+                       std::size_t begin, std::size_t end) noexcept {
   // Every substep of a range before the next range: the particles do not interact, so this is the
   // same result as substep by substep over all particles, with the range kept in cache.
   for (int k = 0; k < n; ++k) {
@@ -208,12 +247,18 @@ void integrate(ParticleStore& store, const Forces& forces, Integrator integrator
   const int n = substeps < 1 ? 1 : substeps;
   const float h = dt / static_cast<float>(n);
   if (tasks == nullptr || tasks->thread_count() < 2 || store.size() < 65536) {
-    integrate_range(store, forces, integrator, h, n, t, 0, store.size());
+    substeps_of_range(store, forces, integrator, h, n, t, 0, store.size());
     return;
   }
   tasks->parallel_for(store.size(), 32768, [&](std::size_t begin, std::size_t end) {
-    integrate_range(store, forces, integrator, h, n, t, begin, end);
+    substeps_of_range(store, forces, integrator, h, n, t, begin, end);
   });
+}
+
+void integrate_range(ParticleStore& store, const Forces& forces, Integrator integrator, float dt, int substeps, double t,
+                     std::size_t begin, std::size_t end) noexcept {
+  const int n = substeps < 1 ? 1 : substeps;
+  substeps_of_range(store, forces, integrator, dt / static_cast<float>(n), n, t, begin, end);
 }
 
 }  // namespace kinema::particles

@@ -239,8 +239,6 @@ void CoupledIntegrator::step(ParticleStore& store, const Forces& forces, const S
       }
     }
   }
-  float* age = store.column(Column::Age).data();
-  for (std::size_t i = 0; i < n; ++i) age[i] += dt_total;
 }
 
 }  // namespace kinema::particles

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <numbers>
@@ -56,6 +57,7 @@ Status ParticleSystem::validate(const SystemDesc& desc) {
     return fail("capacity: expected 1 to " + std::to_string(kMaxCapacity) + " particles, found " + std::to_string(desc.capacity));
   }
   if (desc.substeps < 1 || desc.substeps > 1000) return fail("substeps: expected 1 to 1000, found " + std::to_string(desc.substeps));
+  if (desc.threads < 0 || desc.threads > 256) return fail("threads: expected 0 (one per hardware thread) to 256, found " + std::to_string(desc.threads));
   if (!(desc.max_speed > 0.0F)) return fail("maxSpeed: expected > 0");
   const Forces& f = desc.forces;
   if (!finite(f.gravity) || !finite(f.force) || !finite(f.wind)) return fail("forces: not finite numbers");
@@ -238,6 +240,7 @@ Result<ParticleSystem> ParticleSystem::create(SystemDesc desc) {
       s.subs_.push_back(sub);
     }
   }
+  if (desc.threads != 1) s.tasks_ = std::make_unique<TaskSystem>(desc.threads);
   s.store_ = std::move(*store);
   s.rng_ = Pcg32(desc.seed);
   s.carry_.assign(desc.emitters.size(), 0.0);
@@ -610,6 +613,151 @@ void ParticleSystem::collide() {
   }
 }
 
+Status ParticleSystem::blow_up(float dt) const {
+  // A NaN or a runaway speed stops the run with a message instead of writing garbage. The scan is a
+  // branch-free reduction (it vectorises); only a bad step looks for the particle to name.
+  const std::size_t n = store_.size();
+  const float* __restrict px = store_.column(Column::PositionX).data();
+  const float* __restrict py = store_.column(Column::PositionY).data();
+  const float* __restrict pz = store_.column(Column::PositionZ).data();
+  const float* __restrict vx = store_.column(Column::VelocityX).data();
+  const float* __restrict vy = store_.column(Column::VelocityY).data();
+  const float* __restrict vz = store_.column(Column::VelocityZ).data();
+  const float limit2 = desc_.max_speed * desc_.max_speed;
+  const auto bad = [&](std::size_t i) {
+    const float s2 = vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i];
+    const float p = px[i] + py[i] + pz[i];
+    return static_cast<bool>(static_cast<int>(!(s2 <= limit2)) | static_cast<int>(!(p - p == 0.0F)));  // p - p is NaN for inf or NaN
+  };
+  int any = 0;
+  for (std::size_t i = 0; i < n; ++i) any |= bad(i) ? 1 : 0;
+  if (any == 0) return {};
+  std::size_t i = 0;
+  while (!bad(i)) ++i;
+  const float s2 = vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i];
+  return fail("step " + std::to_string(steps_ + 1) + " (t = " + to_text(time_ + dt) + " s): particle " + std::to_string(i) +
+              " blew up (speed " + to_text(std::sqrt(s2)) + " m/s, position " + to_text(px[i]) + ", " + to_text(py[i]) + ", " +
+              to_text(pz[i]) + "); try a smaller dt or more substeps");
+}
+
+bool ParticleSystem::fused_path() const noexcept {
+  if (coupled_path_ || previous_column_ >= 0) return false;
+  for (const Collider& c : desc_.colliders) {
+    if (c.shape != Collider::Shape::Plane || c.response == Collider::Response::Kill) return false;
+  }
+  for (const SubEmitter& sub : subs_) {
+    if (sub.event == SubEmitterEvent::Collision) return false;
+  }
+  return true;
+}
+
+namespace {
+
+// Planes that bounce or stick, without a branch per particle (the loop vectorises): the same
+// arithmetic as ParticleSystem::collide's general loop.
+// GCC keeps a branch for a select between computed floats under trapping-math (the default), which
+// no result here depends on; clang (wasm) vectorises the selects as they are.
+#if defined(__GNUC__) && !defined(__clang__)
+#define KINEMA_SELECTS_VECTORISE __attribute__((optimize("no-trapping-math")))
+#else
+#define KINEMA_SELECTS_VECTORISE
+#endif
+
+template <bool Stick>
+KINEMA_SELECTS_VECTORISE void plane_kernel(float nx, float ny, float nz, float offset, float keep, float e, float* __restrict px, float* __restrict py,
+                  float* __restrict pz, float* __restrict vx, float* __restrict vy, float* __restrict vz, std::size_t n) noexcept {
+  // Selects, not branches (and & rather than &&): the loop if-converts and vectorises.
+  for (std::size_t i = 0; i < n; ++i) {
+    const float depth = offset - (nx * px[i] + ny * py[i] + nz * pz[i]);
+    const bool hit = depth > 0.0F;
+    const float push = hit ? depth : 0.0F;
+    px[i] += nx * push;
+    py[i] += ny * push;
+    pz[i] += nz * push;
+    // Both outcomes are computed and one is selected (never a conditional store, which SSE2 cannot
+    // vectorise, nor arithmetic inside a conditional, which trapping-math semantics keep a branch).
+    const float ox = vx[i], oy = vy[i], oz = vz[i];
+    if constexpr (Stick) {
+      const float keep_velocity = hit ? 0.0F : 1.0F;  // a product, not a select of a constant (which stays a branch)
+      vx[i] = ox * keep_velocity;
+      vy[i] = oy * keep_velocity;
+      vz[i] = oz * keep_velocity;
+    } else {
+      const float vn = nx * ox + ny * oy + nz * oz;
+      const float out = -e * vn;
+      const float bx = (ox - vn * nx) * keep + out * nx, by = (oy - vn * ny) * keep + out * ny, bz = (oz - vn * nz) * keep + out * nz;
+      const bool bounce = hit & (vn < 0.0F);
+      vx[i] = bounce ? bx : ox;
+      vy[i] = bounce ? by : oy;
+      vz[i] = bounce ? bz : oz;
+    }
+  }
+}
+
+// The plane collider c on n particles, with the same arithmetic as ParticleSystem::collide.
+void plane_kernel(const Collider& c, const Kinematics& k, std::size_t begin, std::size_t n) noexcept {
+  const Vec3f nn = normalized(c.normal);
+  if (c.response == Collider::Response::Stick) {
+    plane_kernel<true>(nn.x, nn.y, nn.z, c.offset, 0.0F, 0.0F, k.px + begin, k.py + begin, k.pz + begin, k.vx + begin, k.vy + begin,
+                       k.vz + begin, n);
+  } else {
+    plane_kernel<false>(nn.x, nn.y, nn.z, c.offset, 1.0F - c.friction, c.restitution, k.px + begin, k.py + begin, k.pz + begin,
+                        k.vx + begin, k.vy + begin, k.vz + begin, n);
+  }
+}
+
+// The health check (any speed over the limit, any non-finite position) and ageing with the
+// expired counted, in one branch-free loop.
+void health_and_age(const float* __restrict px, const float* __restrict py, const float* __restrict pz, const float* __restrict vx,
+                    const float* __restrict vy, const float* __restrict vz, float* __restrict age, const float* __restrict life,
+                    float limit2, float dt, std::size_t n, int& bad, std::size_t& expired) noexcept {
+  int b = 0;
+  std::size_t gone = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const float s2 = vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i];
+    const float p = px[i] + py[i] + pz[i];
+    b |= static_cast<int>(!(s2 <= limit2)) | static_cast<int>(!(p - p == 0.0F));  // p - p is NaN for an infinite or NaN position
+    age[i] += dt;
+    gone += age[i] >= life[i] ? 1U : 0U;
+  }
+  bad = b;
+  expired = gone;
+}
+
+}  // namespace
+
+Status ParticleSystem::fused_pass(float dt, std::size_t& expired) {
+  // Integration, planes, the health check and ageing, block by block, so each block's columns stay
+  // in cache between the passes; the blocks run in parallel when the system has threads.
+  constexpr std::size_t kBlock = 1024;
+  const std::size_t n = store_.size();
+  std::atomic<std::size_t> dead{0};
+  std::atomic<int> unhealthy{0};
+  const float limit2 = desc_.max_speed * desc_.max_speed;
+  const auto block = [&](std::size_t begin, std::size_t end) {
+    for (std::size_t b = begin; b < end; b += kBlock) {
+      const std::size_t e = std::min(end, b + kBlock);
+      integrate_range(store_, desc_.forces, desc_.integrator, dt, desc_.substeps, time_, b, e);
+      const Kinematics k = store_.kinematics();
+      for (const Collider& c : desc_.colliders) plane_kernel(c, k, b, e - b);
+      int bad = 0;
+      std::size_t gone = 0;
+      health_and_age(k.px + b, k.py + b, k.pz + b, k.vx + b, k.vy + b, k.vz + b, store_.column(Column::Age).data() + b,
+                     store_.column(Column::Lifetime).data() + b, limit2, dt, e - b, bad, gone);
+      if (bad != 0) unhealthy.store(1, std::memory_order_relaxed);
+      dead.fetch_add(gone, std::memory_order_relaxed);
+    }
+  };
+  if (tasks_ && tasks_->thread_count() > 1 && n >= 4 * kBlock) {
+    tasks_->parallel_for(n, 4 * kBlock, block);
+  } else {
+    block(0, n);
+  }
+  expired = dead.load();
+  if (unhealthy.load() != 0) return blow_up(dt);
+  return {};
+}
+
 void ParticleSystem::depth_order(const Vec3f& eye, const Vec3f& forward, std::vector<std::uint32_t>& order) {
   const std::size_t n = store_.size();
   const Vec3f f = normalized(forward);
@@ -658,36 +806,38 @@ Status ParticleSystem::step(float dt) {
     }
     emit(k, n + burst);
   }
-  // Particles coupled by springs collide at every substep: a cloth must not sink into a ball between
-  // collision tests, or its neighbours end up on both sides of it. Free particles collide once per step.
-  const int rounds = coupled_path_ ? desc_.substeps : 1;
-  const float h = dt / static_cast<float>(rounds);
-  for (int k = 0; k < rounds; ++k) {
-    if (previous_column_ >= 0) {
-      for (int c = 0; c < 3; ++c) {
-        const auto from = store_.column(static_cast<Column>(static_cast<int>(Column::PositionX) + c));
-        std::copy(from.begin(), from.end(), store_.column(static_cast<std::size_t>(previous_column_ + c)).begin());
+  std::size_t expired = 0;
+  if (fused_path()) {
+    if (auto ok = fused_pass(dt, expired); !ok) return ok;
+  } else {
+    // Particles coupled by springs collide at every substep: a cloth must not sink into a ball
+    // between collision tests, or its neighbours end up on both sides of it. Free particles collide
+    // once per step.
+    const int rounds = coupled_path_ ? desc_.substeps : 1;
+    const float h = dt / static_cast<float>(rounds);
+    for (int k = 0; k < rounds; ++k) {
+      if (previous_column_ >= 0) {
+        for (int c = 0; c < 3; ++c) {
+          const auto from = store_.column(static_cast<Column>(static_cast<int>(Column::PositionX) + c));
+          std::copy(from.begin(), from.end(), store_.column(static_cast<std::size_t>(previous_column_ + c)).begin());
+        }
       }
+      if (coupled_path_) {
+        coupled_.step(store_, desc_.forces, network_, desc_.user_forces, desc_.integrator, h, 1, time_ + static_cast<double>(h) * k);
+      } else {
+        integrate(store_, desc_.forces, desc_.integrator, dt, desc_.substeps, tasks_.get(), time_);
+      }
+      collide();
     }
-    if (coupled_path_) {
-      coupled_.step(store_, desc_.forces, network_, desc_.user_forces, desc_.integrator, h, 1, time_ + static_cast<double>(h) * k);
-    } else {
-      integrate(store_, desc_.forces, desc_.integrator, dt, desc_.substeps, nullptr, time_);
-    }
-    collide();
-  }
-  // Health: a NaN or a runaway speed stops the run with a message instead of writing garbage.
-  const auto [px, py, pz, vx, vy, vz] = store_.kinematics();
-  const float limit2 = desc_.max_speed * desc_.max_speed;
-  for (std::size_t i = 0; i < store_.size(); ++i) {
-    const float s2 = vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i];
-    if (!(s2 <= limit2) || !std::isfinite(px[i] + py[i] + pz[i])) {
-      return fail("step " + std::to_string(steps_ + 1) + " (t = " + to_text(time_ + dt) + " s): particle " + std::to_string(i) +
-                  " blew up (speed " + to_text(std::sqrt(s2)) + " m/s, position " + to_text(px[i]) + ", " + to_text(py[i]) +
-                  ", " + to_text(pz[i]) + "); try a smaller dt or more substeps");
+    if (auto ok = blow_up(dt); !ok) return ok;
+    float* age = store_.column(Column::Age).data();
+    const float* life = store_.column(Column::Lifetime).data();
+    for (std::size_t i = 0; i < store_.size(); ++i) {
+      age[i] += dt;
+      expired += age[i] >= life[i] ? 1U : 0U;
     }
   }
-  kill_expired();
+  if (expired > 0) kill_expired();
   // Sub-emitters: the events of this step (births, collisions, deaths) emit now, at age 0. Births
   // they cause are emitted too, for a few generations (a birth chain ends at the capacity anyway).
   for (std::size_t done = 0, generation = 0; done < events_.size() && generation < 4; ++generation) {

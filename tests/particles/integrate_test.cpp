@@ -35,7 +35,7 @@ TEST(ExplicitEuler, ReproducesTheLecturesThreeSteps) {
     EXPECT_NEAR(s.column(Column::PositionX)[0], expected[step][0], 1e-6) << "step " << step + 1;
     EXPECT_NEAR(s.column(Column::PositionY)[0], expected[step][1], 1e-6) << "step " << step + 1;
   }
-  EXPECT_NEAR(s.column(Column::Age)[0], 0.3F, 1e-6);
+  EXPECT_EQ(s.column(Column::Age)[0], 0.0F) << "ageing is the system's, not the integrator's";
   // The velocity after three steps: (1, 2 - 3 * 100 * 0.1) = (1, -28).
   EXPECT_NEAR(s.column(Column::VelocityY)[0], -28.0F, 1e-5);
 }

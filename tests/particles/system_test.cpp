@@ -133,5 +133,55 @@ TEST(ParticleSystem, RefusesABadDescriptionNamingTheField) {
   EXPECT_EQ(ParticleSystem::create(d).error().message, "colliders[0].normal: expected a non-zero finite vector");
 }
 
+// The fountain through the fused block pass (planes only), with 1 and 2 threads, and through the
+// general passes (a far-away sphere collider forces them): the same particles, bit for bit.
+TEST(ParticleSystem, TheFusedPassMatchesTheGeneralPassesOnAnyThreadCount) {
+  SystemDesc d;
+  d.capacity = 60000;
+  d.forces.linear_drag = 0.002F;
+  Emitter e;
+  e.shape = EmitterShape::Disc;
+  e.extent = {0.1F, 0, 0};
+  e.spread = 0.2F;
+  e.rate = 60000.0F;
+  e.speed = {7.0F, 1.0F};
+  e.lifetime = {1.5F, 0.5F};
+  e.mass = {0.01F, 0.002F};
+  d.emitters = {e};
+  Collider floor;
+  floor.restitution = 0.3F;
+  floor.friction = 0.2F;
+  Collider sticky = floor;
+  sticky.normal = {1, 0, 0};
+  sticky.offset = -3.0F;
+  sticky.response = Collider::Response::Stick;
+  d.colliders = {floor, sticky};
+  SystemDesc two = d;
+  two.threads = 2;
+  SystemDesc general = d;
+  Collider far;
+  far.shape = Collider::Shape::Sphere;
+  far.center = {0, 1000, 0};
+  far.radius = 1.0F;
+  general.colliders.push_back(far);
+  ParticleSystem a = make_system(d), b = make_system(two), c = make_system(general);
+  for (int k = 0; k < 120; ++k) {
+    ASSERT_TRUE(a.step(1.0F / 60.0F));
+    ASSERT_TRUE(b.step(1.0F / 60.0F));
+    ASSERT_TRUE(c.step(1.0F / 60.0F));
+  }
+  ASSERT_GT(a.store().size(), 40000U);
+  ASSERT_EQ(a.store().size(), b.store().size());
+  ASSERT_EQ(a.store().size(), c.store().size());
+  for (Column col : {Column::PositionX, Column::PositionY, Column::VelocityY, Column::Age}) {
+    for (std::size_t i = 0; i < a.store().size(); ++i) {
+      ASSERT_EQ(a.store().column(col)[i], b.store().column(col)[i]) << i;
+      ASSERT_EQ(a.store().column(col)[i], c.store().column(col)[i]) << i;
+    }
+  }
+  // Aged by the system: the oldest particle is at most its lifetime old, and ages add up to dt steps.
+  EXPECT_NEAR(a.time(), 2.0, 1e-5);
+}
+
 }  // namespace
 }  // namespace kinema::particles

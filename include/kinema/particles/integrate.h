@@ -86,10 +86,16 @@ enum class Integrator : std::uint8_t {
 const char* to_string(Integrator i) noexcept;
 std::optional<Integrator> integrator_from_string(std::string_view name) noexcept;
 
-/// Advances every live particle of the store by dt seconds in `substeps` equal steps from time t, and
-/// ages it; with a task system, in parallel chunks (the same result: particles do not interact here).
-/// Forces that couple particles (springs, user forces) go through ParticleSystem instead.
+/// Moves every live particle of the store by dt seconds in `substeps` equal steps from time t (ageing
+/// is the system's: see ParticleSystem::step); with a task system, in parallel chunks (the same
+/// result: particles do not interact here). Forces that couple particles (springs, user forces) go
+/// through ParticleSystem instead.
 void integrate(ParticleStore& store, const Forces& forces, Integrator integrator, float dt, int substeps = 1,
                TaskSystem* tasks = nullptr, double t = 0.0) noexcept;
+
+/// integrate() for the particles [begin, end) only, on the calling thread (for callers that fuse it
+/// with their own passes over a block of particles).
+void integrate_range(ParticleStore& store, const Forces& forces, Integrator integrator, float dt, int substeps, double t,
+                     std::size_t begin, std::size_t end) noexcept;
 
 }  // namespace kinema::particles

@@ -83,7 +83,7 @@ struct SpringNetwork {
 };
 
 /// Advances a store whose forces couple particles (springs, user forces) by dt in `substeps` steps from
-/// time t, with any integrator, and ages every particle. Holds its scratch columns (allocated once
+/// time t, with any integrator (ageing is the system's). Holds its scratch columns (allocated once
 /// for the capacity), so a step allocates nothing.
 class CoupledIntegrator {
  public:

@@ -15,6 +15,7 @@
 #include "kinema/anim/track.h"
 #include "kinema/core/random.h"
 #include "kinema/core/result.h"
+#include "kinema/core/task.h"
 #include "kinema/core/triangle_mesh.h"
 #include "kinema/particles/integrate.h"
 #include "kinema/particles/springs.h"
@@ -142,6 +143,7 @@ struct SystemDesc {
   OverLife over_life;
   SpriteSheet sprite_sheet;
   std::uint64_t seed = 1;
+  int threads = 1;           ///< Threads step() uses, the caller's included (0: one per hardware thread), up to 256.
   float max_speed = 1.0e4F;  ///< m/s: a faster particle is a blow-up, and the step fails.
 };
 
@@ -187,6 +189,9 @@ class ParticleSystem {
   void apply_over_life(float dt);
   void queue(SubEmitterEvent event, std::size_t i);
   void kill_expired();
+  [[nodiscard]] bool fused_path() const noexcept;
+  Status fused_pass(float dt, std::size_t& expired);
+  Status blow_up(float dt) const;
 
   SystemDesc desc_;
   ParticleStore store_;
@@ -205,6 +210,7 @@ class ParticleSystem {
   SpringNetwork network_;
   CoupledIntegrator coupled_;
   bool coupled_path_ = false;
+  std::unique_ptr<TaskSystem> tasks_;
   std::vector<SubEmitter> subs_;                     // all emitters' sub-emitters, flattened
   std::vector<std::vector<std::uint32_t>> subs_of_;  // per emitter: indices into subs_
   std::vector<Event> events_;
