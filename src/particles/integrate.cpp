@@ -3,6 +3,7 @@
 #include "kinema/particles/integrate.h"
 
 #include "kinema/particles/noise.h"
+#include "particles/vectorise.h"
 
 #include <array>
 #include <cmath>
@@ -93,7 +94,7 @@ struct Law {
 };
 
 template <Integrator I>
-void uniform_kernel(float* __restrict p, float* __restrict v, float a, float dt, std::size_t n) noexcept {
+KINEMA_WIDE_CLONES void uniform_kernel(float* __restrict p, float* __restrict v, float a, float dt, std::size_t n) noexcept {
   for (std::size_t i = 0; i < n; ++i) {
     if constexpr (I == Integrator::ExplicitEuler) {
       p[i] += v[i] * dt;
@@ -127,7 +128,7 @@ bool uniform_step(ParticleStore& s, const Forces& forces, float dt, std::size_t 
 // The loop over n particles; restrict on parameters (GCC honours it there, not on locals) lets it
 // vectorise without run-time alias checks.
 template <Integrator I, bool Drag, bool Fields>
-void general_kernel(float* __restrict px, float* __restrict py, float* __restrict pz, float* __restrict vx, float* __restrict vy,
+KINEMA_WIDE_CLONES void general_kernel(float* __restrict px, float* __restrict py, float* __restrict pz, float* __restrict vx, float* __restrict vy,
                     float* __restrict vz, const float* __restrict mass, const Law<Drag, Fields>& accel, float dt, double t,
                     std::size_t n) noexcept {
   const float h = 0.5F * dt;

@@ -71,6 +71,10 @@ void ParticleStore::kill(std::size_t i) noexcept {
   size_ = last;
 }
 
+void ParticleStore::kill_all(std::span<const std::uint32_t> ascending) noexcept {
+  for (auto it = ascending.rbegin(); it != ascending.rend(); ++it) kill(*it);
+}
+
 std::size_t ParticleStore::kill_expired() noexcept {
   const float* age = columns_[static_cast<std::size_t>(Column::Age)].data();
   const float* life = columns_[static_cast<std::size_t>(Column::Lifetime)].data();

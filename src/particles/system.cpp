@@ -10,12 +10,14 @@
 #include <numbers>
 
 #include "kinema/core/format.h"
+#include "particles/vectorise.h"
 
 namespace kinema::particles {
 namespace {
 
 constexpr std::array<const char*, 8> kShapes = {"point", "line", "box", "sphere", "sphereSurface", "disc", "cone", "mesh"};
 constexpr float kSurfaceGap = 1e-4F;  // m a collided particle is kept off the surface
+constexpr std::size_t kFusedBlock = 1024;  // particles per block of the fused pass (its columns stay in L1/L2)
 
 bool finite(const Vec3f& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 float length(const Vec3f& v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
@@ -244,6 +246,9 @@ Result<ParticleSystem> ParticleSystem::create(SystemDesc desc) {
   s.store_ = std::move(*store);
   s.rng_ = Pcg32(desc.seed);
   s.carry_.assign(desc.emitters.size(), 0.0);
+  s.expired_.reserve(desc.capacity);
+  s.expired_scratch_.resize(desc.capacity);
+  s.block_found_.reserve(desc.capacity / kFusedBlock + 1);
   s.desc_ = std::move(desc);
   return s;
 }
@@ -251,13 +256,15 @@ Result<ParticleSystem> ParticleSystem::create(SystemDesc desc) {
 void ParticleSystem::emit(std::size_t emitter, int count, const Vec3f* at, const Vec3f* parent_velocity, float inherit) {
   const Emitter& e = desc_.emitters[emitter];
   const auto [first, n] = store_.spawn(static_cast<std::size_t>(std::max(0, count)));
-  const auto draw = [&](const Range& r) { return r.mean + r.variance * static_cast<float>(rng_.uniform(-1.0, 1.0)); };
+  // One 24-bit draw per random number (the same floats natively and in wasm); none for a fixed value.
+  const auto draw = [&](const Range& r) { return r.variance == 0.0F ? r.mean : r.mean + r.variance * (2.0F * rng_.uniform_float() - 1.0F); };
   const Vec3f dir = normalized(e.direction);
   const Vec3f origin = at != nullptr ? *at : e.position;
   Vec3f u, v;
   basis(dir, u, v);
   const auto [px, py, pz, vx, vy, vz] = store_.kinematics();
-  const auto r01 = [&] { return static_cast<float>(rng_.uniform()); };
+  const auto r01 = [&] { return rng_.uniform_float(); };
+  const float cap = 1.0F - std::cos(e.spread);  // the height of the cap of directions
   const float two_pi = 2 * std::numbers::pi_v<float>;
   for (std::size_t i = first; i < first + n; ++i) {
     Vec3f p{0.0F, 0.0F, 0.0F};  // offset from the origin
@@ -314,7 +321,7 @@ void ParticleSystem::emit(std::size_t emitter, int count, const Vec3f* at, const
       // A direction uniform over the spherical cap of half-angle spread around the axis.
       Vec3f au = u, av = v;
       if (axis.x != dir.x || axis.y != dir.y || axis.z != dir.z) basis(axis, au, av);
-      const float cz = 1 - r01() * (1 - std::cos(e.spread)), phi = two_pi * r01();
+      const float cz = 1 - r01() * cap, phi = two_pi * r01();
       const float sz = std::sqrt(std::max(0.0F, 1 - cz * cz));
       const float cx = sz * std::cos(phi), cy = sz * std::sin(phi);
       d = {axis.x * cz + au.x * cx + av.x * cy, axis.y * cz + au.y * cx + av.y * cy, axis.z * cz + au.z * cx + av.z * cy};
@@ -375,21 +382,14 @@ void ParticleSystem::queue(SubEmitterEvent event, std::size_t i) {
   }
 }
 
-void ParticleSystem::kill_expired() {
-  if (emitter_column_ < 0) {
-    store_.kill_expired();
-    return;
+void ParticleSystem::remove_expired() {
+  // expired_ lists the particles to go in ascending order; death sub-emitters fire for each (at its
+  // place before anything moves), then all go at once.
+  if (emitter_column_ >= 0) {
+    for (std::uint32_t i : expired_) queue(SubEmitterEvent::Death, i);
   }
-  const float* age = store_.column(Column::Age).data();
-  const float* life = store_.column(Column::Lifetime).data();
-  for (std::size_t i = 0; i < store_.size();) {
-    if (age[i] >= life[i]) {
-      queue(SubEmitterEvent::Death, i);
-      store_.kill(i);
-    } else {
-      ++i;
-    }
-  }
+  store_.kill_all(expired_);
+  expired_.clear();
 }
 
 void ParticleSystem::apply_over_life(float dt) {
@@ -655,16 +655,8 @@ namespace {
 
 // Planes that bounce or stick, without a branch per particle (the loop vectorises): the same
 // arithmetic as ParticleSystem::collide's general loop.
-// GCC keeps a branch for a select between computed floats under trapping-math (the default), which
-// no result here depends on; clang (wasm) vectorises the selects as they are.
-#if defined(__GNUC__) && !defined(__clang__)
-#define KINEMA_SELECTS_VECTORISE __attribute__((optimize("no-trapping-math")))
-#else
-#define KINEMA_SELECTS_VECTORISE
-#endif
-
 template <bool Stick>
-KINEMA_SELECTS_VECTORISE void plane_kernel(float nx, float ny, float nz, float offset, float keep, float e, float* __restrict px, float* __restrict py,
+KINEMA_SELECTS_VECTORISE KINEMA_WIDE_CLONES void plane_kernel(float nx, float ny, float nz, float offset, float keep, float e, float* __restrict px, float* __restrict py,
                   float* __restrict pz, float* __restrict vx, float* __restrict vy, float* __restrict vz, std::size_t n) noexcept {
   // Selects, not branches (and & rather than &&): the loop if-converts and vectorises.
   for (std::size_t i = 0; i < n; ++i) {
@@ -706,55 +698,83 @@ void plane_kernel(const Collider& c, const Kinematics& k, std::size_t begin, std
   }
 }
 
-// The health check (any speed over the limit, any non-finite position) and ageing with the
-// expired counted, in one branch-free loop.
-void health_and_age(const float* __restrict px, const float* __restrict py, const float* __restrict pz, const float* __restrict vx,
-                    const float* __restrict vy, const float* __restrict vz, float* __restrict age, const float* __restrict life,
-                    float limit2, float dt, std::size_t n, int& bad, std::size_t& expired) noexcept {
+// The health check (any speed over the limit, any non-finite position) and ageing, in one
+// branch-free loop.
+KINEMA_WIDE_CLONES void health_and_age(const float* __restrict px, const float* __restrict py, const float* __restrict pz,
+                                       const float* __restrict vx, const float* __restrict vy, const float* __restrict vz,
+                                       float* __restrict age, float limit2, float dt, std::size_t n, int& bad) noexcept {
   int b = 0;
-  std::size_t gone = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const float s2 = vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i];
     const float p = px[i] + py[i] + pz[i];
     b |= static_cast<int>(!(s2 <= limit2)) | static_cast<int>(!(p - p == 0.0F));  // p - p is NaN for an infinite or NaN position
     age[i] += dt;
-    gone += age[i] >= life[i] ? 1U : 0U;
   }
   bad = b;
-  expired = gone;
+}
+
+// Lists the particles of [b, e) with age >= lifetime into out, in order; returns how many. Few expire
+// in a step, so chunks of 16 are tested first with a vectorised test, and only a chunk with one
+// looks at its particles one by one.
+std::uint32_t find_expired(const float* __restrict age, const float* __restrict life, std::size_t b, std::size_t e,
+                           std::uint32_t* __restrict out) noexcept {
+  constexpr std::size_t kChunk = 16;
+  std::uint32_t found = 0;
+  std::size_t i = b;
+  for (; i + kChunk <= e; i += kChunk) {
+    int any = 0;
+    for (std::size_t j = 0; j < kChunk; ++j) any |= static_cast<int>(age[i + j] >= life[i + j]);
+    if (any == 0) continue;
+    for (std::size_t j = i; j < i + kChunk; ++j) {
+      out[found] = static_cast<std::uint32_t>(j);
+      found += age[j] >= life[j] ? 1U : 0U;
+    }
+  }
+  for (; i < e; ++i) {
+    out[found] = static_cast<std::uint32_t>(i);
+    found += age[i] >= life[i] ? 1U : 0U;
+  }
+  return found;
 }
 
 }  // namespace
 
-Status ParticleSystem::fused_pass(float dt, std::size_t& expired) {
+Status ParticleSystem::fused_pass(float dt) {
   // Integration, planes, the health check and ageing, block by block, so each block's columns stay
-  // in cache between the passes; the blocks run in parallel when the system has threads.
-  constexpr std::size_t kBlock = 1024;
+  // in cache between the passes; the blocks run in parallel when the system has threads. Each block
+  // lists its expired particles in its own stretch of expired_, gathered in block order afterwards.
   const std::size_t n = store_.size();
-  std::atomic<std::size_t> dead{0};
+  const std::size_t blocks = (n + kFusedBlock - 1) / kFusedBlock;
+  block_found_.resize(blocks);
   std::atomic<int> unhealthy{0};
   const float limit2 = desc_.max_speed * desc_.max_speed;
   const auto block = [&](std::size_t begin, std::size_t end) {
-    for (std::size_t b = begin; b < end; b += kBlock) {
-      const std::size_t e = std::min(end, b + kBlock);
+    for (std::size_t b = begin; b < end; b += kFusedBlock) {
+      const std::size_t e = std::min(end, b + kFusedBlock);
       integrate_range(store_, desc_.forces, desc_.integrator, dt, desc_.substeps, time_, b, e);
       const Kinematics k = store_.kinematics();
       for (const Collider& c : desc_.colliders) plane_kernel(c, k, b, e - b);
       int bad = 0;
-      std::size_t gone = 0;
-      health_and_age(k.px + b, k.py + b, k.pz + b, k.vx + b, k.vy + b, k.vz + b, store_.column(Column::Age).data() + b,
-                     store_.column(Column::Lifetime).data() + b, limit2, dt, e - b, bad, gone);
+      health_and_age(k.px + b, k.py + b, k.pz + b, k.vx + b, k.vy + b, k.vz + b, store_.column(Column::Age).data() + b, limit2, dt, e - b,
+                     bad);
       if (bad != 0) unhealthy.store(1, std::memory_order_relaxed);
-      dead.fetch_add(gone, std::memory_order_relaxed);
+      block_found_[b / kFusedBlock] = find_expired(store_.column(Column::Age).data(), store_.column(Column::Lifetime).data(), b, e,
+                                                   expired_scratch_.data() + b);
     }
   };
-  if (tasks_ && tasks_->thread_count() > 1 && n >= 4 * kBlock) {
-    tasks_->parallel_for(n, 4 * kBlock, block);
+  if (tasks_ && tasks_->thread_count() > 1 && n >= 4 * kFusedBlock) {
+    tasks_->parallel_for(n, 4 * kFusedBlock, block);
   } else {
     block(0, n);
   }
-  expired = dead.load();
-  if (unhealthy.load() != 0) return blow_up(dt);
+  for (std::size_t blk = 0; blk < blocks; ++blk) {
+    const auto from = expired_scratch_.begin() + static_cast<std::ptrdiff_t>(blk * kFusedBlock);
+    expired_.insert(expired_.end(), from, from + block_found_[blk]);  // within the reserved capacity
+  }
+  if (unhealthy.load() != 0) {
+    expired_.clear();
+    return blow_up(dt);
+  }
   return {};
 }
 
@@ -806,9 +826,9 @@ Status ParticleSystem::step(float dt) {
     }
     emit(k, n + burst);
   }
-  std::size_t expired = 0;
+  expired_.clear();
   if (fused_path()) {
-    if (auto ok = fused_pass(dt, expired); !ok) return ok;
+    if (auto ok = fused_pass(dt); !ok) return ok;
   } else {
     // Particles coupled by springs collide at every substep: a cloth must not sink into a ball
     // between collision tests, or its neighbours end up on both sides of it. Free particles collide
@@ -834,10 +854,10 @@ Status ParticleSystem::step(float dt) {
     const float* life = store_.column(Column::Lifetime).data();
     for (std::size_t i = 0; i < store_.size(); ++i) {
       age[i] += dt;
-      expired += age[i] >= life[i] ? 1U : 0U;
+      if (age[i] >= life[i]) expired_.push_back(static_cast<std::uint32_t>(i));  // capacity reserved: no allocation
     }
   }
-  if (expired > 0) kill_expired();
+  if (!expired_.empty()) remove_expired();
   // Sub-emitters: the events of this step (births, collisions, deaths) emit now, at age 0. Births
   // they cause are emitted too, for a few generations (a birth chain ends at the capacity anyway).
   for (std::size_t done = 0, generation = 0; done < events_.size() && generation < 4; ++generation) {

@@ -52,6 +52,10 @@ class ParticleStore {
   void kill(std::size_t i) noexcept;
   /// Removes every particle with age >= lifetime; returns how many died.
   std::size_t kill_expired() noexcept;
+  /// Removes the particles at these indices (ascending, distinct, below size()), from the highest
+  /// down: each is replaced by the last live particle, which is never one of those still to go, so
+  /// the cost is one move per removed particle and no scan of the store.
+  void kill_all(std::span<const std::uint32_t> ascending) noexcept;
   void clear() noexcept { size_ = 0; }
 
   [[nodiscard]] std::span<float> column(Column c) noexcept { return column(static_cast<std::size_t>(c)); }

@@ -188,9 +188,9 @@ class ParticleSystem {
   void collide();
   void apply_over_life(float dt);
   void queue(SubEmitterEvent event, std::size_t i);
-  void kill_expired();
+  void remove_expired();
   [[nodiscard]] bool fused_path() const noexcept;
-  Status fused_pass(float dt, std::size_t& expired);
+  Status fused_pass(float dt);
   Status blow_up(float dt) const;
 
   SystemDesc desc_;
@@ -215,6 +215,9 @@ class ParticleSystem {
   std::vector<std::vector<std::uint32_t>> subs_of_;  // per emitter: indices into subs_
   std::vector<Event> events_;
   std::vector<std::uint32_t> keys_, sort_keys_, sort_order_;  // depth sort scratch
+  std::vector<std::uint32_t> expired_;      // indices of the particles that expired this step (capacity reserved)
+  std::vector<std::uint32_t> expired_scratch_;  // capacity entries: each block's stretch of candidates
+  std::vector<std::uint32_t> block_found_;  // per block of the fused pass: how many expired
   double time_ = 0.0;
   std::uint64_t steps_ = 0;
 };
