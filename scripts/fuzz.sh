@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # SPDX-FileCopyrightText: Kinema contributors
-# Builds the libFuzzer targets (clang, ASan+UBSan) and runs the animation readers' fuzzer for
-# SECONDS (default 30) over a seed corpus made of the shipped clips and the shared glTF samples
-# (copied into build/fuzz/corpus with the reader byte in front, never into the project).
+# Builds the libFuzzer targets (clang, ASan+UBSan) and runs them for SECONDS in all (default 30;
+# two thirds to the animation readers, a third to the particle scene and OBJ readers) over seed
+# corpora: the shipped clips, the shared glTF samples, the shipped particle scenes and a small OBJ
+# (copied into build/fuzz/ with the reader byte in front, never into the project).
 # Exits non-zero on a crash, leaving the crashing input in build/fuzz/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -12,7 +13,7 @@ if command -v ccache >/dev/null; then
   export CMAKE_CXX_COMPILER_LAUNCHER=ccache CCACHE_DIR="${CCACHE_DIR:-$PWD/build/ccache}"
 fi
 cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz --target kinema_anim_fuzz >/dev/null
+cmake --build --preset fuzz --target kinema_anim_fuzz kinema_particles_fuzz >/dev/null
 corpus=build/fuzz/corpus
 mkdir -p "$corpus"
 seed() {  # seed KIND FILE: the file with the reader byte in front
@@ -34,5 +35,11 @@ if [ -d "$shared" ]; then
       fs.writeFileSync(out, "\x01" + JSON.stringify(j));' "$f" "$corpus/$(basename "$f").1"
   done
 fi
+particles=build/fuzz/particles-corpus
+mkdir -p "$particles"
+for f in scenes/*.json; do { printf '\x00'; cat "$f"; } >"$particles/$(basename "$f").0"; done
+printf '\x01v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nf 1 2 3 4\nf -5 -4 -1\nf 1/1/1 2/2/2 5//3\n' >"$particles/quad.obj.1"
 cd build/fuzz
-./tests/fuzz/kinema_anim_fuzz -max_total_time="$seconds" -max_len=65536 -timeout=10 -print_final_stats=1 corpus 2>&1 | tail -n 12
+./tests/fuzz/kinema_anim_fuzz -max_total_time="$((seconds * 2 / 3))" -max_len=65536 -timeout=10 -print_final_stats=1 corpus 2>&1 | tail -n 12
+./tests/fuzz/kinema_particles_fuzz -max_total_time="$((seconds - seconds * 2 / 3))" -max_len=16384 -timeout=10 -rss_limit_mb=2048 \
+  -print_final_stats=1 particles-corpus 2>&1 | tail -n 12

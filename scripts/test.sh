@@ -66,7 +66,7 @@ else
   echo "the sanitizer build failed"
   failed=$((failed + 1))
 fi
-echo "== fuzzing the glTF and JSON clip readers (libFuzzer, 30 s)"
+echo "== fuzzing the file readers: glTF, JSON clips, particle scenes, OBJ (libFuzzer, 30 s)"
 if bash scripts/fuzz.sh 30 >"$log" 2>&1; then
   grep -E "Done [0-9]+ runs" "$log" || true
   passed=$((passed + 1))

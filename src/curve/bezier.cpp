@@ -323,22 +323,22 @@ double CubicBezier<D>::arc_length(double rel_tol) const noexcept {
   };
   double total = 0.0;
   for (int i = 0; i < n; ++i) {
-    const double a = cuts[i], b = cuts[i + 1];
-    double ends[2] = {a, b}, sp[2];
+    const double lo = cuts[i], hi = cuts[i + 1];
+    double ends[2] = {lo, hi}, sp[2];
     speed(ends, sp, 2);
     const bool slow_start = sp[0] <= sp[1];
     const double slow = slow_start ? sp[0] : sp[1], fast = slow_start ? sp[1] : sp[0];
-    const double h = b - a;
+    const double h = hi - lo;
     // Where a speed rising steadily from `slow` to `fast` over the piece doubles its slow value.
     const double w = std::max(1e-12 * h, fast > slow ? h * slow / (fast - slow) : h);
     if (w >= 0.25 * h) {
       // An ungraded piece starts from the rule already computed for the estimate.
-      total += detail::adaptive_length(speed, a, b, whole[i], std::max(budget * h, 1e-300), 24, forced - 1);
+      total += detail::adaptive_length(speed, lo, hi, whole[i], std::max(budget * h, 1e-300), 24, forced - 1);
       continue;
     }
     double from = 0.0;
     for (double to = w; from < h; to = std::min(h, 4.0 * to)) {
-      total += slow_start ? panel(a + from, a + to) : panel(b - to, b - from);
+      total += slow_start ? panel(lo + from, lo + to) : panel(hi - to, hi - from);
       from = to;
     }
   }

@@ -4,3 +4,6 @@
 add_executable(kinema_anim_fuzz anim_fuzz.cpp)
 target_link_libraries(kinema_anim_fuzz PRIVATE kinema::anim)
 target_link_options(kinema_anim_fuzz PRIVATE -fsanitize=fuzzer)
+add_executable(kinema_particles_fuzz particles_fuzz.cpp)
+target_link_libraries(kinema_particles_fuzz PRIVATE kinema::particles)
+target_link_options(kinema_particles_fuzz PRIVATE -fsanitize=fuzzer)

@@ -10,8 +10,12 @@ target_link_options(kinema_web PRIVATE --bind -sMODULARIZE=1 -sEXPORT_ES6=1 -sEX
                     -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=web,worker,node -sFILESYSTEM=0)
 
 # The studio imports the module from web/src/generated/ (ignored by git), where Vite finds both files.
-add_custom_command(TARGET kinema_web POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_SOURCE_DIR}/web/src/generated
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_BINARY_DIR}/web/kinema_web.mjs ${CMAKE_BINARY_DIR}/web/kinema_web.wasm
-          ${PROJECT_SOURCE_DIR}/web/src/generated/
-  VERBATIM)
+# A second wasm build (the benchmarks' one without SIMD) turns the copy off.
+option(KINEMA_WEB_TO_STUDIO "Copy the web module into web/src/generated for the studio" ON)
+if(KINEMA_WEB_TO_STUDIO)
+  add_custom_command(TARGET kinema_web POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_SOURCE_DIR}/web/src/generated
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_BINARY_DIR}/web/kinema_web.mjs ${CMAKE_BINARY_DIR}/web/kinema_web.wasm
+            ${PROJECT_SOURCE_DIR}/web/src/generated/
+    VERBATIM)
+endif()

@@ -7,8 +7,14 @@
 
 #include <vector>
 
+#include <optional>
+#include <string>
+
 #include "anim_fixtures.h"
 #include "curve_fixtures.h"
+#include "kinema/particles/integrate.h"
+#include "kinema/particles/scene_json.h"
+#include "particles_fixtures.h"
 
 namespace kinema::web {
 namespace {
@@ -86,9 +92,57 @@ double anim_seek(int kind, int count) {
   return s;
 }
 
+
+// The particle benchmarks (web/bench/particles.bench.mjs): set up once, then step.
+struct ParticleBench {
+  particles::ParticleStore gravity;
+  std::optional<particles::ParticleSystem> fountain;
+  float dt = 1.0F / 60.0F;
+};
+ParticleBench& particle_bench() {
+  static ParticleBench b;
+  return b;
+}
+void gravity_setup(int n) { particle_bench().gravity = bench::gravity_store(static_cast<std::size_t>(n)); }
+// `steps` simple updates (gravity, the lecture's explicit Euler) of the whole store.
+double gravity_step(int steps) {
+  auto& s = particle_bench().gravity;
+  const particles::Forces f;
+  for (int k = 0; k < steps; ++k) particles::integrate(s, f, particles::Integrator::ExplicitEuler, 1.0F / 60.0F);
+  return s.column(particles::Column::PositionY)[s.size() / 2];
+}
+// The fountain at `scale` times its rate from the scene's JSON text; returns the live particles after
+// the warm-up, or -1.
+int fountain_setup(const std::string& json, int scale) {
+  auto scene = particles::scene_from_json_text(json);
+  if (!scene) return -1;
+  bench::fountain_at_scale(scene->system, scale);
+  auto system = particles::ParticleSystem::create(scene->system);
+  if (!system) return -1;
+  auto& b = particle_bench();
+  b.fountain = std::move(*system);
+  b.dt = scene->dt;
+  for (int k = 0; k < bench::kFountainWarmup; ++k) (void)b.fountain->step(b.dt);
+  return static_cast<int>(b.fountain->store().size());
+}
+// `steps` steps of the fountain; returns the particles stepped.
+double fountain_step(int steps) {
+  auto& b = particle_bench();
+  double stepped = 0.0;
+  for (int k = 0; k < steps; ++k) {
+    stepped += static_cast<double>(b.fountain->store().size());
+    (void)b.fountain->step(b.dt);
+  }
+  return stepped;
+}
+
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(kinema_bench) {
+  emscripten::function("benchGravitySetup", &gravity_setup);
+  emscripten::function("benchGravityStep", &gravity_step);
+  emscripten::function("benchFountainSetup", &fountain_setup);
+  emscripten::function("benchFountainStep", &fountain_step);
   emscripten::constant("benchAnimTracks", bench::kTracks);
   emscripten::function("benchAnimForward", &anim_forward);
   emscripten::function("benchAnimSeek", &anim_seek);

@@ -10,12 +10,13 @@ import { fileURLToPath, pathToFileURL } from 'node:url';
 const here = path.dirname(fileURLToPath(import.meta.url));
 export const modulePath = path.resolve(here, '../src/generated/kinema_web.mjs');
 
-export async function loadKinema() {
-  if (!fs.existsSync(modulePath)) {
-    throw new Error(`${modulePath} is missing: build the wasm preset first (scripts/test.sh builds it)`);
+/** The engine module at `file` (the studio's by default; the benchmarks also load the no-SIMD build). */
+export async function loadKinema(file = modulePath) {
+  if (!fs.existsSync(file)) {
+    throw new Error(`${file} is missing: build the wasm preset first (scripts/test.sh builds it)`);
   }
-  globalThis.__dirname = path.dirname(modulePath);
+  globalThis.__dirname = path.dirname(file);
   globalThis.require = createRequire(import.meta.url);
-  const { default: createKinema } = await import(pathToFileURL(modulePath).href);
-  return createKinema({ wasmBinary: fs.readFileSync(modulePath.replace(/\.mjs$/, '.wasm')) });
+  const { default: createKinema } = await import(pathToFileURL(file).href);
+  return createKinema({ wasmBinary: fs.readFileSync(file.replace(/\.mjs$/, '.wasm')) });
 }
