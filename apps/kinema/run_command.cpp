@@ -28,6 +28,7 @@ CLI::App* add_run_command(CLI::App& app, RunOptions& o) {
   cmd->add_option("--frames", o.frames, "frames to run (default: the scene's)");
   cmd->add_option("--out", o.out, "folder for the frame files");
   cmd->add_option("--format", o.format, "ply (default) or csv");
+  cmd->add_option("--threads", o.threads, "threads for each step (default: the scene's; 0: one per hardware thread)");
   return cmd;
 }
 
@@ -40,7 +41,9 @@ int run_run_command(const RunOptions& o) {
   if (o.frames < 0 || o.frames > 10'000'000) return error("--frames: expected 1 to 10000000");
   auto scene = particles::read_scene_file(o.scene);
   if (!scene) return error(scene.error().message);
+  if (o.threads < -1 || o.threads > 256) return error("--threads: expected 0 (one per hardware thread) to 256");
   const int frames = o.frames > 0 ? o.frames : scene->frames;
+  if (o.threads >= 0) scene->system.threads = o.threads;
   auto system = particles::ParticleSystem::create(scene->system);
   if (!system) return error(o.scene + ": " + system.error().message);
   if (!o.out.empty()) {

@@ -13,6 +13,7 @@ struct RunOptions {
   int frames = 0;            ///< 0: the scene's own count
   std::string out;           ///< folder for the frames; none: nothing written
   std::string format = "ply";
+  int threads = -1;          ///< -1: the scene's own; 0: one per hardware thread
 };
 
 CLI::App* add_run_command(CLI::App& app, RunOptions& options);

@@ -293,7 +293,7 @@ Result<Scene> scene_from_json_text(std::string_view text, const std::string& bas
     return fail(std::string("not valid JSON: ") + e.what());
   }
   if (!j.is_object()) return wrong("(top level)", "an object", j);
-  KINEMA_TRY(known(j, "", {"format", "version", "name", "capacity", "integrator", "substeps", "seed", "dt", "frames", "maxSpeed",
+  KINEMA_TRY(known(j, "", {"format", "version", "name", "capacity", "integrator", "substeps", "threads", "seed", "dt", "frames", "maxSpeed",
                            "forces", "emitters", "colliders", "ropes", "cloths", "overLife", "spriteSheet", "render"}));
   if (j.contains("format") && j["format"] != "kinema-particles") return wrong("format", "\"kinema-particles\"", j["format"]);
   if (j.contains("version") && j["version"] != 1) return wrong("version", "1", j["version"]);
@@ -319,6 +319,7 @@ Result<Scene> scene_from_json_text(std::string_view text, const std::string& bas
     if (!j["substeps"].is_number_integer()) return wrong("substeps", "an integer", j["substeps"]);
     d.substeps = static_cast<int>(std::clamp<long long>(j["substeps"].get<long long>(), -1, 100000));
   }
+  if (j.contains("threads")) KINEMA_TRY(integer(j["threads"], "threads", d.threads, 0, 256));
   if (j.contains("seed")) {
     if (!j["seed"].is_number_unsigned()) return wrong("seed", "an integer >= 0", j["seed"]);
     d.seed = j["seed"].get<std::uint64_t>();
