@@ -15,7 +15,7 @@ namespace kinema::particles {
 namespace {
 
 TEST(SceneJson, ReadsEveryShippedScene) {
-  for (const char* name : {"cloth", "fire", "fireworks", "fountain", "lecture-euler", "rope", "snow"}) {
+  for (const char* name : {"cloth", "fire", "fireworks", "fountain", "lecture-euler", "rope", "smoke", "snow"}) {
     auto scene = read_scene_file(std::string(KINEMA_SOURCE_DIR "/scenes/") + name + ".json");
     ASSERT_TRUE(scene) << scene.error().message;
     EXPECT_TRUE(ParticleSystem::create(scene->system)) << name;

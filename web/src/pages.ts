@@ -24,7 +24,7 @@ export const pages: StudioPage[] = [
     href: 'particles.html',
     title: 'Particle systems',
     summary:
-      'A fountain, fire, fireworks with sub-emitters, snow blown by wind and curl-noise turbulence onto a box and a ball, a rope and a cloth on springs (drag their pinned points): pick the integrator and the time step and change every number of the scene live. Sprites are drawn straight from the engine\'s memory, additive or sorted back to front.',
+      'A fountain, fire, smoke with a sprite sheet, fireworks with sub-emitters, snow blown by wind and curl-noise turbulence onto a box and a ball, a rope and a cloth on springs (drag their pinned points): pick the integrator and the time step and change every number of the scene live. Sprites are drawn straight from the engine\'s memory, additive or sorted back to front.',
   },
   {
     href: 'integrators.html',

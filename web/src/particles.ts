@@ -20,22 +20,24 @@ import fire from '../../scenes/fire.json?raw';
 import fireworks from '../../scenes/fireworks.json?raw';
 import fountain from '../../scenes/fountain.json?raw';
 import rope from '../../scenes/rope.json?raw';
+import smoke from '../../scenes/smoke.json?raw';
 import snow from '../../scenes/snow.json?raw';
 import './style.css';
 import { loadEngine } from './engine';
 import { FrameHud } from './hud';
-import { spriteTexture, type SpriteKind } from './sprites';
+import { spriteSheetTexture, spriteTexture, type SpriteKind } from './sprites';
 
 const kinema = await loadEngine();
 const hud = new FrameHud();
 const params = new URLSearchParams(location.search);
 
 type Json = Record<string, unknown>;
-const scenes: Record<string, string> = { fountain, fire, fireworks, snow, rope, cloth };
+const scenes: Record<string, string> = { fountain, fire, smoke, fireworks, snow, rope, cloth };
 // Where each scene is best seen from: camera position and target.
 const views: Record<string, [number[], number[]]> = {
   fountain: [[0, 2.2, 8], [0, 1.6, 0]],
   fire: [[0, 1.4, 4.5], [0, 1.0, 0]],
+  smoke: [[0, 2.5, 8], [0.8, 2.2, 0]],
   fireworks: [[0, 6, 22], [0, 8.5, 0]],
   snow: [[0, 3, 9], [0, 1.5, 0]],
   rope: [[0, 1.8, 6], [0, 1.4, 0]],
@@ -48,6 +50,7 @@ const state = {
   spriteScale: 1,
   sort: true,
   colliders: true,
+  shape: 'sprites' as 'sprites' | 'spheres',
 };
 let edit: Json = JSON.parse(scenes[state.scene]);
 
@@ -72,14 +75,19 @@ scene.add(new THREE.GridHelper(12, 24, 0x2a2e36, 0x1c1f25));
 
 // One attribute per column: x, y and z are separate columns of the store (structure of arrays), so
 // the shaders assemble the position.
-const columns = ['position_x', 'position_y', 'position_z', 'color_r', 'color_g', 'color_b', 'color_a', 'size', 'rotation'];
+const baseColumns = ['position_x', 'position_y', 'position_z', 'color_r', 'color_g', 'color_b', 'color_a', 'size', 'rotation'];
+let columns = baseColumns;  // plus 'frame' for a scene with a sprite sheet
 const geometry = new THREE.BufferGeometry();
 const material = new THREE.ShaderMaterial({
   transparent: true,
   depthWrite: false,
-  uniforms: { scale: { value: 1 }, sprite: { value: null as THREE.Texture | null } },
+  uniforms: { scale: { value: 1 }, sprite: { value: null as THREE.Texture | null }, tiles: { value: new THREE.Vector2(1, 1) } },
   vertexShader: `
     attribute float position_x, position_y, position_z, color_r, color_g, color_b, color_a, size, rotation;
+    #ifdef SHEET
+    attribute float frame;
+    varying float vFrame;
+    #endif
     uniform float scale;
     varying vec4 vColor;
     varying float vRotation;
@@ -89,14 +97,26 @@ const material = new THREE.ShaderMaterial({
       gl_PointSize = max(1.0, scale * size * projectionMatrix[1][1] * 400.0 / -mv.z);
       vColor = vec4(color_r, color_g, color_b, color_a);
       vRotation = rotation;
+      #ifdef SHEET
+      vFrame = frame;
+      #endif
     }`,
   fragmentShader: `
     uniform sampler2D sprite;
+    uniform vec2 tiles;
     varying vec4 vColor;
     varying float vRotation;
+    #ifdef SHEET
+    varying float vFrame;
+    #endif
     void main() {
       float c = cos(vRotation), s = sin(vRotation);
-      vec2 uv = mat2(c, s, -s, c) * (gl_PointCoord - 0.5) + 0.5;
+      vec2 uv = clamp(mat2(c, s, -s, c) * (gl_PointCoord - 0.5) + 0.5, 0.0, 1.0);
+      #ifdef SHEET
+      // The frame's tile: left to right, top to bottom (texture v runs upward).
+      float column = mod(vFrame, tiles.x), row = floor(vFrame / tiles.x);
+      uv = (vec2(column, tiles.y - 1.0 - row) + vec2(uv.x, 1.0 - uv.y)) / tiles;
+      #endif
       vec4 t = texture2D(sprite, uv);
       gl_FragColor = vec4(vColor.rgb * t.rgb, vColor.a * t.a);
       if (gl_FragColor.a < 0.004) discard;
@@ -106,6 +126,45 @@ const material = new THREE.ShaderMaterial({
 const points = new THREE.Points(geometry, material);
 points.frustumCulled = false;
 scene.add(points);
+
+// Instanced shapes instead of sprites: one low-poly sphere per particle, its instance attributes the
+// same column views (uploaded for the spheres only while they are shown).
+const sphereGeometry = new THREE.InstancedBufferGeometry();
+{
+  const ico = new THREE.IcosahedronGeometry(0.5, 1);
+  sphereGeometry.setAttribute('position', ico.getAttribute('position'));
+  sphereGeometry.setAttribute('normal', ico.getAttribute('normal'));
+  sphereGeometry.instanceCount = 0;
+}
+const spheres = new THREE.Mesh(
+  sphereGeometry,
+  new THREE.ShaderMaterial({
+    transparent: true,
+    vertexShader: `
+      attribute float position_x, position_y, position_z, color_r, color_g, color_b, color_a, size;
+      uniform float scale;
+      varying vec4 vColor;
+      varying vec3 vNormal;
+      void main() {
+        vec3 centre = vec3(position_x, position_y, position_z);
+        gl_Position = projectionMatrix * modelViewMatrix * vec4(centre + position * size * scale, 1.0);
+        vNormal = normalize(normalMatrix * normal);
+        vColor = vec4(color_r, color_g, color_b, color_a);
+      }`,
+    fragmentShader: `
+      varying vec4 vColor;
+      varying vec3 vNormal;
+      void main() {
+        float light = 0.35 + 0.65 * max(dot(normalize(vNormal), normalize(vec3(0.4, 0.8, 0.6))), 0.0);
+        gl_FragColor = vec4(vColor.rgb * light, vColor.a);
+        #include <colorspace_fragment>
+      }`,
+    uniforms: { scale: { value: 1 } },
+  }),
+);
+spheres.frustumCulled = false;
+spheres.visible = false;
+scene.add(spheres);
 
 const lineGeometry = new THREE.BufferGeometry();
 const lines = new THREE.LineSegments(
@@ -139,6 +198,7 @@ let render = { blending: 'normal', sprite: 'soft', springs: false };
 const textures = new Map<string, THREE.Texture>();
 
 function bindColumns(): void {
+  columns = world.column('frame') ? [...baseColumns, 'frame'] : baseColumns;
   columnViews = columns.map((name) => world.column(name)!);
   const capacity = world.capacity();
   // A dummy position attribute sized to the capacity, for three.js's draw-range bookkeeping.
@@ -150,6 +210,11 @@ function bindColumns(): void {
     a.setUsage(THREE.DynamicDrawUsage);
     geometry.setAttribute(name, a);
     lineGeometry.setAttribute(name, a);  // the same buffers: uploaded once, drawn twice
+  });
+  columns.forEach((name, i) => {
+    const a = new THREE.InstancedBufferAttribute(columnViews[i], 1);
+    a.setUsage(THREE.DynamicDrawUsage);
+    sphereGeometry.setAttribute(name, a);
   });
   order = new Uint32Array(capacity);
   const index = new THREE.BufferAttribute(order, 1);
@@ -187,6 +252,17 @@ function upload(): void {
     index.needsUpdate = true;
   }
   geometry.setDrawRange(0, n);
+  points.visible = state.shape === 'sprites';
+  spheres.visible = state.shape === 'spheres';
+  if (spheres.visible) {
+    columns.forEach((name) => {
+      const a = sphereGeometry.getAttribute(name) as THREE.InstancedBufferAttribute;
+      a.clearUpdateRanges();
+      a.addUpdateRange(0, n);
+      a.needsUpdate = true;
+    });
+    sphereGeometry.instanceCount = n;
+  }
 }
 
 function drawColliders(): void {
@@ -231,8 +307,20 @@ function rebuild(): void {
   if (error) return;
   render = JSON.parse(world.render());
   material.blending = render.blending === 'additive' ? THREE.AdditiveBlending : THREE.NormalBlending;
-  if (!textures.has(render.sprite)) textures.set(render.sprite, spriteTexture(render.sprite as SpriteKind));
-  material.uniforms.sprite.value = textures.get(render.sprite)!;
+  const sheet = edit.spriteSheet as { columns?: number; rows?: number; frames?: number } | undefined;
+  const key = sheet ? `${render.sprite}:${sheet.columns}x${sheet.rows}` : render.sprite;
+  if (!textures.has(key)) {
+    const cols = sheet?.columns ?? 1, rows = sheet?.rows ?? 1;
+    textures.set(key, sheet ? spriteSheetTexture(render.sprite as SpriteKind, cols, rows, sheet.frames ?? cols * rows) : spriteTexture(render.sprite as SpriteKind));
+  }
+  material.uniforms.sprite.value = textures.get(key)!;
+  material.uniforms.tiles.value.set(sheet?.columns ?? 1, sheet?.rows ?? 1);
+  const defines = material.defines as Record<string, unknown>;
+  if (Boolean(sheet) !== 'SHEET' in defines) {
+    if (sheet) defines.SHEET = 1;
+    else delete defines.SHEET;
+    material.needsUpdate = true;
+  }
   bindColumns();
   drawColliders();
 }
@@ -308,7 +396,8 @@ function buildPanel(): void {
   gui.add(state, 'playing').name('play').listen();
   gui.add({ restart: rebuild }, 'restart').name('restart');
   const look = gui.addFolder('Drawing');
-  look.add(state, 'spriteScale', 0.2, 4, 0.1).name('sprite size');
+  look.add(state, 'shape', ['sprites', 'spheres']).name('draw as');
+  look.add(state, 'spriteScale', 0.2, 4, 0.1).name('size');
   look.add(state, 'sort').name('sort back to front');
   look.add(state, 'colliders').name('show colliders').onChange(() => (colliderGroup.visible = state.colliders));
   addFields(gui, edit, '');
@@ -378,6 +467,7 @@ function frame(now: number): void {
   if (state.playing) advance();
   upload();
   material.uniforms.scale.value = state.spriteScale;
+  (spheres.material as THREE.ShaderMaterial).uniforms.scale.value = state.spriteScale;
   renderer.render(scene, camera);
   if (++frames % 15 === 0) {
     infoEl.textContent = `${world.name()}: ${world.size()} particles (capacity ${world.capacity()}), t = ${world.time().toFixed(2)} s`;
@@ -398,6 +488,7 @@ interface Hooks {
   particleCount(): number;
   drawCount(): number;
   sorted(): boolean;
+  state: typeof state;
   springLines(): number;
   render(): void;
   /** Particle i's position on the page, in CSS pixels. */
@@ -415,7 +506,8 @@ interface Hooks {
   },
   show: showScene,
   particleCount: () => world.size(),
-  drawCount: () => geometry.drawRange.count,
+  drawCount: () => (state.shape === 'spheres' ? sphereGeometry.instanceCount : geometry.drawRange.count),
+  state,
   sorted: () => sorted,
   springLines: () => (lines.visible ? (lineGeometry.index?.count ?? 0) / 2 : 0),
   render() {

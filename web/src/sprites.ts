@@ -74,3 +74,31 @@ export function spriteTexture(kind: SpriteKind, size = 64): THREE.CanvasTexture 
   texture.colorSpace = THREE.SRGBColorSpace;
   return texture;
 }
+
+/**
+ * A sprite sheet of columns x rows tiles (left to right, top to bottom) for `frames` frames of the
+ * sprite `kind`: frame k is the sprite turned by k/frames of a turn and spread a little wider, so a
+ * particle's frame column animates it (the engine's spriteSheet over life).
+ */
+export function spriteSheetTexture(kind: SpriteKind, columns: number, rows: number, frames: number, tile = 64): THREE.CanvasTexture {
+  const canvas = document.createElement('canvas');
+  canvas.width = columns * tile;
+  canvas.height = rows * tile;
+  const g = canvas.getContext('2d')!;
+  const one = spriteTexture(kind, tile).image as HTMLCanvasElement;
+  for (let k = 0; k < frames; k++) {
+    const x = (k % columns) * tile;
+    const y = Math.floor(k / columns) * tile;
+    const spread = 0.8 + (0.2 * k) / Math.max(1, frames - 1);
+    g.save();
+    g.translate(x + tile / 2, y + tile / 2);
+    g.rotate((2 * Math.PI * k) / frames);
+    g.scale(spread, spread);
+    g.globalAlpha = 1 - (0.4 * k) / Math.max(1, frames - 1);
+    g.drawImage(one, -tile / 2, -tile / 2);
+    g.restore();
+  }
+  const texture = new THREE.CanvasTexture(canvas);
+  texture.colorSpace = THREE.SRGBColorSpace;
+  return texture;
+}

@@ -123,3 +123,27 @@ test('the lecture\'s explicit Euler example through the particle bindings', () =
   assert.equal(world.size(), 1, 'a refused scene leaves the running one');
   world.delete();
 });
+
+test('a particle world gives springs, pins, drawing hints and the depth order as typed arrays', () => {
+  const world = new kinema.ParticleWorld();
+  assert.equal(world.load(fs.readFileSync(path.join(root, 'scenes/rope.json'), 'utf8')), '');
+  assert.deepEqual(JSON.parse(world.render()), { blending: 'normal', sprite: 'ball', springs: true });
+  const springs = world.springs();
+  assert.ok(springs instanceof Uint32Array);
+  assert.equal(springs.length, 2 * (40 + 39));
+  assert.deepEqual([...springs.slice(0, 2)], [0, 1], 'the first segment joins the first two particles');
+  assert.deepEqual([...world.pinned()], [0]);
+  assert.ok(world.place(40, 0, 5, 0));
+  assert.equal(world.column('position_y')[40], 5);
+  assert.equal(world.place(41, 0, 0, 0), false, 'no particle 41');
+  // Far to near along -z from z = 10: the particles sorted by decreasing distance.
+  const x = world.column('position_x');
+  world.place(3, 0, 0, -50);
+  const order = world.depthOrder(0, 0, 10, 0, 0, -1);
+  assert.equal(order.length, 41);
+  assert.equal(order[0], 3, 'the farthest first');
+  const z = world.column('position_z');
+  for (let i = 1; i < order.length; i++) assert.ok(10 - z[order[i - 1]] >= 10 - z[order[i]]);
+  assert.ok(x.length >= 41);
+  world.delete();
+});

@@ -300,7 +300,7 @@ test('the fire scene colours and grows its particles over their lives', async ()
 
 test('every particle scene runs for 100 frames and draws its particles with a clean console', async () => {
   const { page, problems } = await open('particles.html?autoplay=0');
-  for (const name of ['fountain', 'fire', 'fireworks', 'snow', 'rope', 'cloth']) {
+  for (const name of ['fountain', 'fire', 'smoke', 'fireworks', 'snow', 'rope', 'cloth']) {
     const r = await page.evaluate((n) => {
       window.__studio.show(n);
       const error = window.__studio.step(100);
@@ -381,6 +381,37 @@ test('the rope and the cloth draw their springs, and a pinned point follows the 
   await page.evaluate(() => window.__studio.show('cloth'));
   // 24 x 24: structural 2 x 24 x 23, shear 2 x 23 x 23, bend 2 x 24 x 22.
   assert.equal(await page.evaluate(() => window.__studio.springLines()), 1104 + 1058 + 1056);
+  // Instanced spheres instead of sprites: one instance per particle, drawn.
+  const spheres = await page.evaluate(() => {
+    window.__studio.state.shape = 'spheres';
+    window.__studio.step(10);
+    window.__studio.render();
+    return window.__studio.drawCount();
+  });
+  assert.equal(spheres, 576);
+  assert.ok((await countPixels(page, 'bright')) > 1000, 'the spheres are drawn');
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('smoke steps through its sprite sheet over each puff\'s life', async () => {
+  const { page, problems } = await open('particles.html?autoplay=0&scene=smoke');
+  const r = await page.evaluate(() => {
+    const error = window.__studio.step(180);
+    const w = window.__studio.world;
+    const n = w.size();
+    const frame = w.column('frame'), age = w.column('age'), life = w.column('lifetime');
+    let wrong = 0;
+    const seen = new Set();
+    for (let i = 0; i < n; i++) {
+      seen.add(frame[i]);
+      if (frame[i] !== Math.floor(Math.min(age[i] / life[i], 1) * 16) % 16) wrong++;
+    }
+    return { error, n, frames: seen.size, wrong };
+  });
+  assert.equal(r.error, '');
+  assert.ok(r.frames >= 10, `${r.frames} different frames in use`);
+  assert.ok(r.wrong <= r.n / 100, `${r.wrong} of ${r.n} particles off their frame (age fractions on a frame edge may round either way)`);
   assert.deepEqual(problems, []);
   await page.close();
 });
