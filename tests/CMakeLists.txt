@@ -61,3 +61,20 @@ kinema_add_test_suite(kinema_particles_tests
           particles/store_test.cpp particles/system_test.cpp
   DEPENDS kinema::particles)
 target_compile_definitions(kinema_particles_tests PRIVATE KINEMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Every shipped particle scene run by the native and the wasm build: the same particles, bit for bit.
+add_executable(kinema_particle_hash tools/particle_hash.cpp)
+target_link_libraries(kinema_particle_hash PRIVATE kinema::particles)
+set(KINEMA_HASHED_SCENES cloth fire fireworks fountain rope smoke snow)
+list(TRANSFORM KINEMA_HASHED_SCENES PREPEND "${PROJECT_SOURCE_DIR}/scenes/")
+list(TRANSFORM KINEMA_HASHED_SCENES APPEND ".json")
+if(EMSCRIPTEN)
+  set_target_properties(kinema_particle_hash PROPERTIES SUFFIX ".cjs")
+  target_link_options(kinema_particle_hash PRIVATE -sENVIRONMENT=node -sEXIT_RUNTIME=1 -sNODERAWFS=1 -sALLOW_MEMORY_GROWTH=1)
+elseif(KINEMA_WASM_BUILD_DIR)
+  string(REPLACE ";" "," scene_list "${KINEMA_HASHED_SCENES}")
+  add_test(NAME native_and_wasm_give_identical_particles
+           COMMAND ${CMAKE_COMMAND} -DNATIVE=$<TARGET_FILE:kinema_particle_hash>
+                   -DWASM=${KINEMA_WASM_BUILD_DIR}/tests/kinema_particle_hash.cjs -DARGS=${scene_list} -DWHAT=particles
+                   -P ${PROJECT_SOURCE_DIR}/tests/tools/compare_hashes.cmake)
+endif()

@@ -72,7 +72,21 @@ void ParticleStore::kill(std::size_t i) noexcept {
 }
 
 void ParticleStore::kill_all(std::span<const std::uint32_t> ascending) noexcept {
-  for (auto it = ascending.rbegin(); it != ascending.rend(); ++it) kill(*it);
+  // The same moves as kill() from the highest index down, planned once and then applied column by
+  // column: each column's writes stay within one array instead of touching every column per particle.
+  moves_.clear();
+  std::size_t size = size_;
+  for (auto it = ascending.rbegin(); it != ascending.rend(); ++it) {
+    if (*it >= size) continue;
+    const std::size_t last = size - 1;
+    if (*it != last) moves_.push_back({*it, static_cast<std::uint32_t>(last)});
+    size = last;
+  }
+  for (auto& col : columns_) {
+    float* c = col.data();
+    for (const auto& [to, from] : moves_) c[to] = c[from];
+  }
+  size_ = size;
 }
 
 std::size_t ParticleStore::kill_expired() noexcept {

@@ -264,8 +264,28 @@ void ParticleSystem::emit(std::size_t emitter, int count, const Vec3f* at, const
   basis(dir, u, v);
   const auto [px, py, pz, vx, vy, vz] = store_.kinematics();
   const auto r01 = [&] { return rng_.uniform_float(); };
-  const float cap = 1.0F - std::cos(e.spread);  // the height of the cap of directions
-  const float two_pi = 2 * std::numbers::pi_v<float>;
+  // A point uniform in the unit disc by rejection from the square (about 1.27 tries): no sine or
+  // cosine, so the same bits natively and in wasm (their libm differ) and cheaper than a libm call.
+  const auto unit_disc = [&](float& a, float& b) {
+    do {
+      a = 2.0F * r01() - 1.0F;
+      b = 2.0F * r01() - 1.0F;
+    } while (a * a + b * b > 1.0F);
+  };
+  // A direction uniform on the unit circle: a disc point scaled to length 1 (not the centre).
+  const auto unit_circle = [&](float& c, float& s) {
+    float r2 = 0.0F;
+    do {
+      unit_disc(c, s);
+      r2 = c * c + s * s;
+    } while (r2 < 1e-12F);
+    const float inv = 1.0F / std::sqrt(r2);
+    c *= inv;
+    s *= inv;
+  };
+  // Once per call, in double and rounded to float: the same bits from glibc and from wasm's libc.
+  const float cap = static_cast<float>(1.0 - std::cos(static_cast<double>(e.spread)));  // the height of the cap of directions
+  const float tilt_at_rim = static_cast<float>(std::tan(static_cast<double>(e.spread)));
   for (std::size_t i = first; i < first + n; ++i) {
     Vec3f p{0.0F, 0.0F, 0.0F};  // offset from the origin
     Vec3f axis = dir;           // the centre of the cone of directions
@@ -278,30 +298,45 @@ void ParticleSystem::emit(std::size_t emitter, int count, const Vec3f* at, const
         break;
       }
       case EmitterShape::Box: p = {e.extent.x * (2 * r01() - 1), e.extent.y * (2 * r01() - 1), e.extent.z * (2 * r01() - 1)}; break;
-      case EmitterShape::Sphere:
+      case EmitterShape::Sphere: {
+        // Uniform in the ball by rejection from the cube (about 1.91 tries), no cube root.
+        Vec3f q;
+        do {
+          q = {2 * r01() - 1, 2 * r01() - 1, 2 * r01() - 1};
+        } while (dot(q, q) > 1.0F);
+        p = {e.extent.x * q.x, e.extent.x * q.y, e.extent.x * q.z};
+        if (e.along_normal) axis = normalized(q);
+        break;
+      }
       case EmitterShape::SphereSurface: {
-        // A uniform direction (Marsaglia's method by z and angle), and a radius with density r^2.
-        const float z = 2 * r01() - 1, phi = two_pi * r01();
-        const float sz = std::sqrt(std::max(0.0F, 1 - z * z));
-        const float radius = e.shape == EmitterShape::Sphere ? e.extent.x * std::cbrt(r01()) : e.extent.x;
-        const Vec3f out{sz * std::cos(phi), sz * std::sin(phi), z};
-        p = {radius * out.x, radius * out.y, radius * out.z};
+        // Marsaglia (1972): (a, b) uniform in the unit disc, s = a^2 + b^2, gives the uniform point
+        // (2a sqrt(1 - s), 2b sqrt(1 - s), 1 - 2s) on the sphere.
+        float a, b;
+        unit_disc(a, b);
+        const float s2 = a * a + b * b, k = 2.0F * std::sqrt(1.0F - s2);
+        const Vec3f out{a * k, b * k, 1.0F - 2.0F * s2};
+        p = {e.extent.x * out.x, e.extent.x * out.y, e.extent.x * out.z};
         if (e.along_normal) axis = out;
         break;
       }
       case EmitterShape::Disc: {
-        const float radius = e.extent.x * std::sqrt(r01()), phi = two_pi * r01();
-        const float a = radius * std::cos(phi), b = radius * std::sin(phi);
+        float a, b;
+        unit_disc(a, b);
+        a *= e.extent.x;
+        b *= e.extent.x;
         p = {a * u.x + b * v.x, a * u.y + b * v.y, a * u.z + b * v.z};
         break;
       }
       case EmitterShape::Cone: {
         // Rays of a cone: from the base disc, tilted outward by up to spread at the rim.
         if (e.extent.x > 0.0F) {
-          const float s = std::sqrt(r01()), phi = two_pi * r01();
-          const Vec3f radial{std::cos(phi) * u.x + std::sin(phi) * v.x, std::cos(phi) * u.y + std::sin(phi) * v.y,
-                             std::cos(phi) * u.z + std::sin(phi) * v.z};
-          const float r = e.extent.x * s, tilt = std::tan(e.spread) * s;
+          float a, b;
+          unit_disc(a, b);
+          const float s = std::sqrt(a * a + b * b);  // the distance from the axis, a fraction of the radius
+          float c = 1.0F, sn = 0.0F;
+          if (s > 0.0F) c = a / s, sn = b / s;
+          const Vec3f radial{c * u.x + sn * v.x, c * u.y + sn * v.y, c * u.z + sn * v.z};
+          const float r = e.extent.x * s, tilt = tilt_at_rim * s;
           p = {radial.x * r, radial.y * r, radial.z * r};
           axis = normalized({dir.x + radial.x * tilt, dir.y + radial.y * tilt, dir.z + radial.z * tilt});
           spread_cap = false;
@@ -318,12 +353,15 @@ void ParticleSystem::emit(std::size_t emitter, int count, const Vec3f* at, const
     }
     Vec3f d = axis;
     if (spread_cap && e.spread > 0.0F) {
-      // A direction uniform over the spherical cap of half-angle spread around the axis.
+      // A direction uniform over the spherical cap of half-angle spread around the axis: its height
+      // uniform (Archimedes), its angle around the axis uniform.
       Vec3f au = u, av = v;
       if (axis.x != dir.x || axis.y != dir.y || axis.z != dir.z) basis(axis, au, av);
-      const float cz = 1 - r01() * cap, phi = two_pi * r01();
+      const float cz = 1 - r01() * cap;
       const float sz = std::sqrt(std::max(0.0F, 1 - cz * cz));
-      const float cx = sz * std::cos(phi), cy = sz * std::sin(phi);
+      float c, sn;
+      unit_circle(c, sn);
+      const float cx = sz * c, cy = sz * sn;
       d = {axis.x * cz + au.x * cx + av.x * cy, axis.y * cz + au.y * cx + av.y * cy, axis.z * cz + au.z * cx + av.z * cy};
     }
     const float speed = draw(e.speed);

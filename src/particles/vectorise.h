@@ -11,6 +11,8 @@
 //
 // KINEMA_SELECTS_VECTORISE: GCC keeps a branch for a select between computed floats under
 // trapping-math (the default), which no result here depends on; clang vectorises the selects as they are.
+// A function with it does not inline functions without it (std::sqrt, lambdas): keep such kernels
+// to plain arithmetic.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
 #define KINEMA_WIDE_CLONES __attribute__((target_clones("avx2", "default")))
 #define KINEMA_SELECTS_VECTORISE __attribute__((optimize("no-trapping-math")))

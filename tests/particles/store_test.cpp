@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
+
+#include "kinema/core/random.h"
 
 namespace kinema::particles {
 namespace {
@@ -50,6 +53,42 @@ TEST(ParticleStore, RefusesAnAbsurdCapacity) {
   auto huge = ParticleStore::create((std::size_t{1} << 28) + 1);  // (size_t is 32 bits in wasm)
   ASSERT_FALSE(huge);
   EXPECT_NE(huge.error().message.find("capacity"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace kinema::particles
+
+namespace kinema::particles {
+namespace {
+
+// kill_all plans the moves once and applies them column by column: the same store as kill() from
+// the highest index down, for random sets of indices (neighbours, the last ones, all of them).
+TEST(ParticleStore, KillAllMatchesKillingOneByOneFromTheTop) {
+  Pcg32 rng(5);
+  for (int round = 0; round < 50; ++round) {
+    ParticleStore a = ParticleStore::create(300).value(), b = ParticleStore::create(300).value();
+    const std::size_t heat_a = a.add_column("heat").value(), heat_b = b.add_column("heat").value();
+    const std::size_t n = 1 + rng.bounded(300);
+    a.spawn(n);
+    b.spawn(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      a.column(Column::PositionX)[i] = b.column(Column::PositionX)[i] = static_cast<float>(i);
+      a.column(heat_a)[i] = b.column(heat_b)[i] = static_cast<float>(1000 + i);
+    }
+    std::vector<std::uint32_t> dead;
+    const std::uint32_t odds = 1 + rng.bounded(4);  // about 1 in `odds` die; all of them when 1
+    for (std::uint32_t i = 0; i < n; ++i) {
+      if (rng.bounded(odds) == 0) dead.push_back(i);
+    }
+    a.kill_all(dead);
+    for (auto it = dead.rbegin(); it != dead.rend(); ++it) b.kill(*it);
+    ASSERT_EQ(a.size(), b.size());
+    ASSERT_EQ(a.size(), n - dead.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      ASSERT_EQ(a.column(Column::PositionX)[i], b.column(Column::PositionX)[i]) << round << " " << i;
+      ASSERT_EQ(a.column(heat_a)[i], a.column(Column::PositionX)[i] + 1000.0F) << "columns moved together";
+    }
+  }
 }
 
 }  // namespace

@@ -81,6 +81,7 @@ class ParticleStore {
   std::size_t size_ = 0;
   std::vector<std::vector<float>> columns_;
   std::vector<std::string> names_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> moves_;  // kill_all's plan (to, from); grows to the largest removal, then stays
 };
 
 }  // namespace kinema::particles
