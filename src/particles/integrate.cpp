@@ -60,8 +60,9 @@ void add_fields(const Forces& f, float x, float y, float z, double t, float& ax,
 }
 
 // The force law with its cases fixed at compile time, so that the loops below have no branch per
-// particle and vectorise when no field (a call into add_fields) is involved.
-template <bool Drag, bool Fields>
+// particle and vectorise when no field (a call into add_fields) is involved. Drag: 0 none, 1 linear
+// only (no square root), 2 linear and quadratic.
+template <int Drag, bool Fields>
 struct Law {
   // Copies of the constants, not a reference to Forces: stores into the columns could alias a
   // reference, which would make the compiler reload them every particle and not vectorise.
@@ -78,9 +79,11 @@ struct Law {
   void operator()(float im, float x, float y, float z, float vx, float vy, float vz, double t, float& ax, float& ay,
                   float& az) const noexcept {
     float fx = force[0], fy = force[1], fz = force[2];
-    if constexpr (Drag) {
+    if constexpr (Drag > 0) {
       const float rx = vx - wind[0], ry = vy - wind[1], rz = vz - wind[2];
-      const float k = linear + quadratic * std::sqrt(rx * rx + ry * ry + rz * rz);
+      // linear + 0 x sqrt(...) is linear for any finite speed: the square root is only taken when used.
+      float k = linear;
+      if constexpr (Drag == 2) k = linear + quadratic * std::sqrt(rx * rx + ry * ry + rz * rz);
       fx -= k * rx;
       fy -= k * ry;
       fz -= k * rz;
@@ -127,7 +130,7 @@ bool uniform_step(ParticleStore& s, const Forces& forces, float dt, std::size_t 
 
 // The loop over n particles; restrict on parameters (GCC honours it there, not on locals) lets it
 // vectorise without run-time alias checks.
-template <Integrator I, bool Drag, bool Fields>
+template <Integrator I, int Drag, bool Fields>
 KINEMA_WIDE_CLONES void general_kernel(float* __restrict px, float* __restrict py, float* __restrict pz, float* __restrict vx, float* __restrict vy,
                     float* __restrict vz, const float* __restrict mass, const Law<Drag, Fields>& accel, float dt, double t,
                     std::size_t n) noexcept {
@@ -186,7 +189,7 @@ KINEMA_WIDE_CLONES void general_kernel(float* __restrict px, float* __restrict p
   }
 }
 
-template <Integrator I, bool Drag, bool Fields>
+template <Integrator I, int Drag, bool Fields>
 void general_step(ParticleStore& s, const Forces& forces, float dt, double t, std::size_t begin, std::size_t end) noexcept {
   const Kinematics k = s.kinematics();
   const Law<Drag, Fields> accel(forces);
@@ -197,13 +200,15 @@ void general_step(ParticleStore& s, const Forces& forces, float dt, double t, st
 template <Integrator I>
 void step(ParticleStore& s, const Forces& forces, float dt, double t, std::size_t begin, std::size_t end) noexcept {
   if (uniform_step<I>(s, forces, dt, begin, end)) return;
-  const bool drag = forces.linear_drag != 0.0F || forces.quadratic_drag != 0.0F;
+  const int drag = forces.quadratic_drag != 0.0F ? 2 : forces.linear_drag != 0.0F ? 1 : 0;
   if (forces.has_fields()) {
-    if (drag) general_step<I, true, true>(s, forces, dt, t, begin, end);
-    else general_step<I, false, true>(s, forces, dt, t, begin, end);
+    if (drag == 2) general_step<I, 2, true>(s, forces, dt, t, begin, end);
+    else if (drag == 1) general_step<I, 1, true>(s, forces, dt, t, begin, end);
+    else general_step<I, 0, true>(s, forces, dt, t, begin, end);
   } else {
-    if (drag) general_step<I, true, false>(s, forces, dt, t, begin, end);
-    else general_step<I, false, false>(s, forces, dt, t, begin, end);
+    if (drag == 2) general_step<I, 2, false>(s, forces, dt, t, begin, end);
+    else if (drag == 1) general_step<I, 1, false>(s, forces, dt, t, begin, end);
+    else general_step<I, 0, false>(s, forces, dt, t, begin, end);
   }
 }
 
@@ -221,7 +226,7 @@ std::optional<Integrator> integrator_from_string(std::string_view name) noexcept
 Vec3f acceleration(const Forces& forces, float inv_mass, const Vec3f& x, const Vec3f& v, double t) noexcept {
   // Drag and fields both on: the same arithmetic as the specialised laws (zero drag adds zero).
   Vec3f a;
-  const Law<true, true> law(forces);
+  const Law<2, true> law(forces);
   law(inv_mass, x.x, x.y, x.z, v.x, v.y, v.z, t, a.x, a.y, a.z);
   return a;
 }
