@@ -36,6 +36,11 @@ std::string_view word(std::string_view& s) {
 Status TriangleMesh::validate() const {
   for (std::size_t i = 0; i < positions.size(); ++i) {
     if (!finite(positions[i])) return fail("vertex " + std::to_string(i) + ": not a finite position");
+    // Beyond a million kilometres float products overflow (and nothing Kinema simulates is there).
+    const glm::vec3 a = glm::abs(positions[i]);
+    if (std::max({a.x, a.y, a.z}) > kMaxCoordinate) {
+      return fail("vertex " + std::to_string(i) + ": a coordinate beyond 1e9 m (" + to_text(std::max({a.x, a.y, a.z})) + ")");
+    }
   }
   for (std::size_t t = 0; t < triangles.size(); ++t) {
     for (std::uint32_t v : triangles[t]) {
@@ -85,6 +90,7 @@ Result<TriangleMesh> obj_from_text(std::string_view text, const std::string& nam
         if (copy.empty() || stop != copy.c_str() + copy.size() || !std::isfinite(p[k])) {
           return fail(at + ": expected three finite numbers after v, found \"" + copy + "\"");
         }
+        if (std::abs(p[k]) > TriangleMesh::kMaxCoordinate) return fail(at + ": a coordinate beyond 1e9 m (" + copy + ")");
       }
       mesh.positions.push_back(p);
     } else if (keyword == "f") {
@@ -180,7 +186,7 @@ Result<TriangleGrid> TriangleGrid::build(TriangleMesh mesh, float cell) {
     for (int k = 0; k < 3; ++k) {
       lo = glm::min(lo, mesh.positions[t[k]]);
       hi = glm::max(hi, mesh.positions[t[k]]);
-      edges += glm::length(mesh.positions[t[(k + 1) % 3]] - mesh.positions[t[k]]);
+      edges += glm::length(glm::dvec3(mesh.positions[t[(k + 1) % 3]]) - glm::dvec3(mesh.positions[t[k]]));
     }
   }
   const glm::vec3 size = hi - lo;
@@ -188,6 +194,7 @@ Result<TriangleGrid> TriangleGrid::build(TriangleMesh mesh, float cell) {
   if (cell == 0.0F) cell = static_cast<float>(2.0 * edges / (3.0 * static_cast<double>(mesh.triangles.size())));
   // At most 2^21 cells: a mesh of tiny triangles in a large box gets coarser cells, not a huge grid.
   cell = std::max(cell, extent / 128.0F);
+  if (!(cell > 0.0F) || !std::isfinite(cell)) return fail("the mesh has no extent to grid");
   TriangleGrid g;
   g.cell_ = cell;
   g.origin_ = lo - glm::vec3(cell * 0.5F);

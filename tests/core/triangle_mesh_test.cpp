@@ -46,6 +46,15 @@ TEST(ObjReader, NamesTheFileAndLineOfABadStatement) {
   EXPECT_EQ(obj_from_text("v 0 0 0\nv 1 0 0\nf 1 2\n", "c.obj").error().message, "c.obj:3: a face needs at least 3 vertices, found 2");
   EXPECT_EQ(obj_from_text("v 0 0 0\n", "d.obj").error().message, "d.obj: no faces (f lines) found");
   EXPECT_EQ(read_obj_file("/nonexistent/e.obj").error().message, "/nonexistent/e.obj: cannot open the file");
+  // Found by the fuzzer: a coordinate of 6.7e36 m overflowed the grid's float arithmetic to NaN.
+  EXPECT_EQ(obj_from_text("v 6666666666666666666666666666666666660 0 5\nv 1 0 0\nv 1 1 0\nf 1 2 3\n", "far.obj").error().message,
+            "far.obj:1: a coordinate beyond 1e9 m (6666666666666666666666666666666666660)");
+  TriangleMesh far;
+  far.positions = {{6.0e36F, 0, 5}, {1, 0, 0}, {1, 1, 0}};
+  far.triangles = {{0, 1, 2}};
+  EXPECT_EQ(far.validate().error().message.rfind("vertex 0: a coordinate beyond 1e9 m", 0), 0U);
+  EXPECT_FALSE(TriangleGrid::build(far));
+  EXPECT_FALSE(SurfaceSampler::build(far));
 }
 
 TEST(SegmentTriangle, CrossesInsideAndMissesOutsideFromEitherSide) {

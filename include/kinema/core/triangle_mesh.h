@@ -22,7 +22,11 @@ struct TriangleMesh {
   std::vector<glm::vec3> positions;
   std::vector<std::array<std::uint32_t, 3>> triangles;  ///< Indices into positions.
 
-  /// Checks that every index is in range and every position is finite; errors name the triangle.
+  /// Coordinates are limited to +-kMaxCoordinate metres (1e9: a million kilometres).
+  static constexpr float kMaxCoordinate = 1.0e9F;
+
+  /// Checks that every index is in range and every position finite and within kMaxCoordinate;
+  /// errors name the vertex or the triangle.
   [[nodiscard]] Status validate() const;
   /// The total area, m^2.
   [[nodiscard]] double area() const noexcept;
