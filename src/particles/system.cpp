@@ -227,12 +227,6 @@ Result<ParticleSystem> ParticleSystem::create(SystemDesc desc) {
   auto network = SpringNetwork::build(desc.ropes, desc.cloths, *store);
   if (!network) return tl::unexpected(network.error());
   s.network_ = std::move(*network);
-  if (s.previous_column_ >= 0) {
-    for (int c = 0; c < 3; ++c) {
-      const auto from = store->column(static_cast<Column>(static_cast<int>(Column::PositionX) + c));
-      std::copy(from.begin(), from.end(), store->column(static_cast<std::size_t>(s.previous_column_ + c)).begin());
-    }
-  }
   s.coupled_path_ = !desc.ropes.empty() || !desc.cloths.empty() || !desc.user_forces.empty();
   if (s.coupled_path_) s.coupled_ = CoupledIntegrator(desc.capacity);
   s.subs_of_.resize(desc.emitters.size());
@@ -395,11 +389,6 @@ void ParticleSystem::emit(std::size_t emitter, int count, const Vec3f* at, const
       store_.column(static_cast<std::size_t>(speed_factor_column_))[i] = c0;
     }
     if (emitter_column_ >= 0) store_.column(static_cast<std::size_t>(emitter_column_))[i] = static_cast<float>(emitter);
-    if (previous_column_ >= 0) {
-      store_.column(static_cast<std::size_t>(previous_column_))[i] = px[i];
-      store_.column(static_cast<std::size_t>(previous_column_ + 1))[i] = py[i];
-      store_.column(static_cast<std::size_t>(previous_column_ + 2))[i] = pz[i];
-    }
     store_.column(Column::ColorR)[i] = e.color.x;
     store_.column(Column::ColorG)[i] = e.color.y;
     store_.column(Column::ColorB)[i] = e.color.z;
@@ -887,13 +876,15 @@ Status ParticleSystem::step(float dt) {
       }
       collide();
     }
-    if (auto ok = blow_up(dt); !ok) return ok;
-    float* age = store_.column(Column::Age).data();
-    const float* life = store_.column(Column::Lifetime).data();
-    for (std::size_t i = 0; i < store_.size(); ++i) {
-      age[i] += dt;
-      if (age[i] >= life[i]) expired_.push_back(static_cast<std::uint32_t>(i));  // capacity reserved: no allocation
-    }
+    // The health check, ageing and the expired: the fused pass's own loops, over the whole store.
+    const std::size_t n = store_.size();
+    const Kinematics k = store_.kinematics();
+    int bad = 0;
+    health_and_age(k.px, k.py, k.pz, k.vx, k.vy, k.vz, store_.column(Column::Age).data(), desc_.max_speed * desc_.max_speed, dt, n, bad);
+    if (bad != 0) return blow_up(dt);
+    const std::uint32_t found =
+        find_expired(store_.column(Column::Age).data(), store_.column(Column::Lifetime).data(), 0, n, expired_scratch_.data());
+    expired_.assign(expired_scratch_.begin(), expired_scratch_.begin() + found);  // within the reserved capacity
   }
   if (!expired_.empty()) remove_expired();
   // Sub-emitters: the events of this step (births, collisions, deaths) emit now, at age 0. Births

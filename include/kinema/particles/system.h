@@ -159,7 +159,7 @@ class ParticleSystem {
 
   /// Emits, moves, collides and ages every particle by dt seconds, then removes the expired. Fails,
   /// naming the step and the particle, when a position or velocity is not finite or too fast; the
-  /// store then holds the state before the failing step's integration.
+  /// store then holds the failing step's state (moved and aged, nothing removed), for inspection.
   Status step(float dt);
 
   [[nodiscard]] const ParticleStore& store() const noexcept { return store_; }
