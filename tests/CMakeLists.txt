@@ -78,3 +78,7 @@ elseif(KINEMA_WASM_BUILD_DIR)
                    -DWASM=${KINEMA_WASM_BUILD_DIR}/tests/kinema_particle_hash.cjs -DARGS=${scene_list} -DWHAT=particles
                    -P ${PROJECT_SOURCE_DIR}/tests/tools/compare_hashes.cmake)
 endif()
+
+kinema_add_test_suite(kinema_sph_tests
+  SOURCES sph/kernels_test.cpp sph/neighbours_test.cpp
+  DEPENDS kinema::sph)
