@@ -16,3 +16,5 @@ target_link_libraries(kinema_particles_bench PRIVATE kinema::particles benchmark
 target_compile_definitions(kinema_particles_bench PRIVATE KINEMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(kinema_integrator_error integrator_error.cpp)
 target_link_libraries(kinema_integrator_error PRIVATE kinema::particles)
+add_executable(kinema_sph_bench sph_bench.cpp)
+target_link_libraries(kinema_sph_bench PRIVATE kinema::sph benchmark::benchmark)

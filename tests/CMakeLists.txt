@@ -80,5 +80,5 @@ elseif(KINEMA_WASM_BUILD_DIR)
 endif()
 
 kinema_add_test_suite(kinema_sph_tests
-  SOURCES sph/kernels_test.cpp sph/neighbours_test.cpp
+  SOURCES sph/fluid_test.cpp sph/kernels_test.cpp sph/neighbours_test.cpp
   DEPENDS kinema::sph)

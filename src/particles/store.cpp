@@ -5,6 +5,8 @@
 #include <limits>
 #include <new>
 
+#include "kinema/core/assert.h"
+
 namespace kinema::particles {
 namespace {
 const char* const kNames[] = {"position_x", "position_y", "position_z", "velocity_x", "velocity_y",
@@ -62,6 +64,17 @@ std::pair<std::size_t, std::size_t> ParticleStore::spawn(std::size_t n) noexcept
   }
   size_ += count;
   return {first, count};
+}
+
+void ParticleStore::permute(std::span<const std::uint32_t> order) {
+  KINEMA_ASSERT(order.size() == size_, "permute needs one index per live particle");
+  scratch_.resize(capacity_);
+  for (auto& col : columns_) {
+    const float* from = col.data();
+    float* to = scratch_.data();
+    for (std::size_t k = 0; k < size_; ++k) to[k] = from[order[k]];
+    col.swap(scratch_);  // the old column becomes the next column's scratch
+  }
 }
 
 void ParticleStore::kill(std::size_t i) noexcept {

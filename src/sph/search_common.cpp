@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "kinema/core/assert.h"
+#include "particles/vectorise.h"
 
 namespace kinema::sph {
 
@@ -131,18 +132,26 @@ void radix_sort(std::vector<std::uint64_t>& key, std::vector<std::uint32_t>& ord
   }
 }
 
-std::uint32_t collect(Candidates& c, float qx, float qy, float qz, float r2, std::uint32_t self, ChunkOut& out) {
-  const std::uint32_t padded = (c.n + Candidates::kPad - 1) / Candidates::kPad * Candidates::kPad;
-  const float* __restrict cx = c.x.data();
-  const float* __restrict cy = c.y.data();
-  const float* __restrict cz = c.z.data();
-  std::uint8_t* __restrict hit = c.hit.data();
-  for (std::uint32_t k = 0; k < padded; ++k) {
+namespace {
+
+// One byte per candidate: 1 when it is within the radius. A loop of its own with restrict
+// parameters (GCC honours restrict only there), compiled for AVX2 beside the baseline.
+KINEMA_WIDE_CLONES void hit_mask(const float* __restrict cx, const float* __restrict cy, const float* __restrict cz,
+                                 std::uint8_t* __restrict hit, std::uint32_t n, float qx, float qy, float qz, float r2) {
+  for (std::uint32_t k = 0; k < n; ++k) {
     const float dx = qx - cx[k];
     const float dy = qy - cy[k];
     const float dz = qz - cz[k];
     hit[k] = static_cast<std::uint8_t>(dx * dx + dy * dy + dz * dz < r2);
   }
+}
+
+}  // namespace
+
+std::uint32_t collect(Candidates& c, float qx, float qy, float qz, float r2, std::uint32_t self, ChunkOut& out) {
+  const std::uint32_t padded = (c.n + Candidates::kPad - 1) / Candidates::kPad * Candidates::kPad;
+  std::uint8_t* hit = c.hit.data();
+  hit_mask(c.x.data(), c.y.data(), c.z.data(), hit, padded, qx, qy, qz, r2);
   out.ensure(c.n);
   std::uint32_t* dst = out.buf.data() + out.len;
   std::uint32_t found = 0;

@@ -93,3 +93,28 @@ TEST(ParticleStore, KillAllMatchesKillingOneByOneFromTheTop) {
 
 }  // namespace
 }  // namespace kinema::particles
+
+namespace kinema::particles {
+namespace {
+
+TEST(ParticleStore, PermuteMovesEveryColumnTogether) {
+  auto s = ParticleStore::create(8);
+  ASSERT_TRUE(s.has_value());
+  const std::size_t user = *s->add_column("tag");
+  s->spawn(5);
+  for (std::size_t i = 0; i < 5; ++i) {
+    s->column(Column::PositionX)[i] = static_cast<float>(i);
+    s->column(Column::Age)[i] = 10.0F + static_cast<float>(i);
+    s->column(user)[i] = 100.0F + static_cast<float>(i);
+  }
+  const std::uint32_t order[] = {3, 0, 4, 1, 2};
+  s->permute(order);
+  for (std::size_t k = 0; k < 5; ++k) {
+    EXPECT_EQ(s->column(Column::PositionX)[k], static_cast<float>(order[k]));
+    EXPECT_EQ(s->column(Column::Age)[k], 10.0F + static_cast<float>(order[k]));
+    EXPECT_EQ(s->column(user)[k], 100.0F + static_cast<float>(order[k]));
+  }
+}
+
+}  // namespace
+}  // namespace kinema::particles

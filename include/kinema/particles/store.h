@@ -57,6 +57,9 @@ class ParticleStore {
   /// the cost is one move per removed particle and no scan of the store.
   void kill_all(std::span<const std::uint32_t> ascending) noexcept;
   void clear() noexcept { size_ = 0; }
+  /// Reorders the live particles, every column together: afterwards particle k is the one that was
+  /// at order[k]. `order` must be a permutation of 0 .. size() - 1 (a spatial sort's result).
+  void permute(std::span<const std::uint32_t> order);
 
   [[nodiscard]] std::span<float> column(Column c) noexcept { return column(static_cast<std::size_t>(c)); }
   [[nodiscard]] std::span<const float> column(Column c) const noexcept { return column(static_cast<std::size_t>(c)); }
@@ -81,6 +84,7 @@ class ParticleStore {
   std::size_t size_ = 0;
   std::vector<std::vector<float>> columns_;
   std::vector<std::string> names_;
+  std::vector<float> scratch_;  // permute's gather target, swapped with each column in turn
   std::vector<std::pair<std::uint32_t, std::uint32_t>> moves_;  // kill_all's plan (to, from); grows to the largest removal, then stays
 };
 

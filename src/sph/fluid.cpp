@@ -1,0 +1,876 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: Kinema contributors
+// The fluid world and its three solvers. Densities are kept normalised (rho / rho0) inside the
+// solvers, as in SPlisHSPlasH: every particle has the rest volume V = (2r)^3 and the mass rho0 V, a
+// boundary particle b the volume V_b of Akinci 2012 (1 / sum_k W_bk over its boundary neighbours).
+//
+// Sums over neighbours run per particle and write only that particle's values, so the parallel
+// loops need no atomics and give the same bits on any number of threads; reductions (errors,
+// speeds) are summed per fixed chunk and then in chunk order, for the same reason.
+#include "kinema/sph/fluid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <unordered_set>
+
+#include "kinema/core/format.h"
+#include "kinema/core/task.h"
+#include "sph/search_common.h"
+
+namespace kinema::sph {
+
+using particles::Column;
+using particles::ParticleStore;
+
+std::string_view to_string(Solver s) noexcept {
+  switch (s) {
+    case Solver::WcsphMuller2003: return "mueller2003";
+    case Solver::WcsphBecker2007: return "becker2007";
+    case Solver::DfsphBender2015: return "dfsph";
+  }
+  return "dfsph";
+}
+
+bool solver_from_string(std::string_view name, Solver& s) noexcept {
+  if (name == "mueller2003" || name == "wcsph-mueller2003") {
+    s = Solver::WcsphMuller2003;
+  } else if (name == "becker2007" || name == "wcsph" || name == "tait") {
+    s = Solver::WcsphBecker2007;
+  } else if (name == "dfsph") {
+    s = Solver::DfsphBender2015;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+namespace {
+
+constexpr std::size_t kGrain = 1024;  // particles per chunk of every parallel loop
+
+struct BoundaryMesh {
+  TriangleGrid grid;
+  BoundaryDesc desc;
+};
+
+}  // namespace
+
+namespace {
+// Calls fn with the kernel object for a kind and support.
+template <class Fn>
+decltype(auto) with_kernel(KernelKind kind, Solver solver, float h, const Fn& fn) {
+  if (solver == Solver::WcsphMuller2003 || kind == KernelKind::Mueller2003) return fn(Mueller2003Kernel(h));
+  if (kind == KernelKind::WendlandQuinticC2) return fn(WendlandQuinticC2(h));
+  return fn(CubicSpline(h));
+}
+}  // namespace
+
+struct Fluid::State {
+  FluidDesc d;
+  float r = 0.0F, h = 0.0F, spacing = 0.0F, volume = 0.0F, mass = 0.0F;
+  ParticleStore store;
+  std::size_t c_density = 0, c_pressure = 0, c_stiffness = 0;
+  std::unique_ptr<TaskSystem> tasks;
+  HashedGrid sorter;                        // the Z-curve order, and the search when structure is the grid
+  std::unique_ptr<NeighbourSearch> search;  // the k-d tree or the octree, when chosen
+  NeighbourLists fluid_nb, boundary_nb;
+
+  std::vector<float> bx, by, bz, bvol;
+  HashedGrid boundary_grid;
+  bool boundary_ready = false;
+  float wall_offset = 0.0F;  // how far behind a mesh's surface its boundary particles sit (wall_distance)
+  std::vector<BoundaryMesh> meshes;
+
+  std::vector<float> ax, ay, az, dadv, factor, kappa, ox, oy, oz, tx, ty, tz;
+  std::vector<double> partial;  // per chunk
+  StepStats stats;
+  glm::vec3 push_centre{0.0F};
+  float push_radius = 0.0F, push_strength = 0.0F;
+  float nominal_max_dt = 0.0F;  // max_dt before advance() shortened it
+  float free_dt = 0.0F;         // the last step's CFL length before advance() shortened it
+
+  TaskSystem* pool() const { return tasks.get(); }
+  [[nodiscard]] PointSet points() const {
+    return {store.column(Column::PositionX).data(), store.column(Column::PositionY).data(),
+            store.column(Column::PositionZ).data(), static_cast<std::uint32_t>(store.size())};
+  }
+  void resize_scratch(std::size_t n) {
+    for (auto* v : {&ax, &ay, &az, &dadv, &factor, &kappa, &ox, &oy, &oz, &tx, &ty, &tz}) v->resize(n);
+  }
+  template <class Fn>
+  void each(const Fn& fn) {
+    detail::for_chunks(pool(), store.size(), kGrain, fn);
+  }
+  // The sum over fixed chunks of fn(begin, end) -> double, in chunk order.
+  template <class Fn>
+  double sum(const Fn& fn) {
+    const std::size_t n = store.size();
+    partial.assign((n + kGrain - 1) / kGrain, 0.0);
+    detail::for_chunks(pool(), n, kGrain, [&](std::size_t c, std::size_t b, std::size_t e) { partial[c] = fn(b, e); });
+    double s = 0.0;
+    for (const double p : partial) s += p;
+    return s;
+  }
+  template <class Fn>
+  double max(const Fn& fn) {
+    const std::size_t n = store.size();
+    partial.assign((n + kGrain - 1) / kGrain, 0.0);
+    detail::for_chunks(pool(), n, kGrain, [&](std::size_t c, std::size_t b, std::size_t e) { partial[c] = fn(b, e); });
+    double m = 0.0;
+    for (const double p : partial) m = std::max(m, p);
+    return m;
+  }
+
+  Status prepare_boundary();
+  Status find_neighbours();
+  template <class K>
+  Status run_step(const K& k);
+  float time_step(float sound_speed);
+  Status move_and_collide(float dt);
+};
+
+// ---------------------------------------------------------------------------------------------------
+// Surfaces, boxes, inside tests
+
+std::vector<glm::vec3> sample_surface(const TriangleMesh& mesh, float spacing) {
+  std::vector<glm::vec3> out;
+  std::unordered_set<std::uint64_t> seen;
+  const double quantum = static_cast<double>(spacing) * 1.0e-3;
+  const auto key = [&](const glm::vec3& p) {
+    const auto q = [&](float v) { return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::llround(v / quantum)) & 0x1fffff); };
+    return q(p.x) | (q(p.y) << 21U) | (q(p.z) << 42U);
+  };
+  for (const auto& t : mesh.triangles) {
+    // The lattice spans the two edges at the corner opposite the longest edge (a rectangle's right
+    // angle), each divided to at most `spacing`: the two halves of a rectangle then give one lattice.
+    glm::vec3 v[3] = {mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]]};
+    int corner = 0;
+    float longest = -1.0F;
+    for (int k = 0; k < 3; ++k) {
+      const float len = glm::length(v[(k + 2) % 3] - v[(k + 1) % 3]);  // the edge opposite corner k
+      if (len > longest) {
+        longest = len;
+        corner = k;
+      }
+    }
+    const glm::vec3 a = v[corner];
+    const glm::vec3 e1 = v[(corner + 1) % 3] - a, e2 = v[(corner + 2) % 3] - a;
+    const int n1 = std::max(1, static_cast<int>(std::ceil(glm::length(e1) / spacing - 1.0e-4F)));
+    const int n2 = std::max(1, static_cast<int>(std::ceil(glm::length(e2) / spacing - 1.0e-4F)));
+    for (int i = 0; i <= n1; ++i) {
+      for (int j = 0; j <= n2; ++j) {
+        const float u = static_cast<float>(i) / static_cast<float>(n1), w = static_cast<float>(j) / static_cast<float>(n2);
+        if (u + w > 1.0F + 1.0e-5F) break;
+        const glm::vec3 p = a + u * e1 + w * e2;
+        if (seen.insert(key(p)).second) out.push_back(p);
+      }
+    }
+  }
+  return out;
+}
+
+bool inside_mesh(const TriangleMesh& mesh, const glm::vec3& p) {
+  const glm::vec3 dir = glm::normalize(glm::vec3(0.5773F, 0.5772F, 0.5776F) + glm::vec3(0.0123F, -0.0311F, 0.0071F));
+  const glm::vec3 far = p + dir * 1.0e6F;
+  int crossings = 0;
+  for (const auto& t : mesh.triangles) {
+    if (segment_triangle(p, far, mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]])) ++crossings;
+  }
+  return (crossings & 1) != 0;
+}
+
+TriangleMesh box_mesh(const glm::vec3& lo, const glm::vec3& hi) {
+  TriangleMesh m;
+  for (int k = 0; k < 8; ++k) m.positions.emplace_back((k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? hi.z : lo.z);
+  // Two triangles per face, counter-clockwise seen from outside.
+  const std::uint32_t faces[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
+  for (const auto& f : faces) {
+    m.triangles.push_back({f[0], f[1], f[2]});
+    m.triangles.push_back({f[0], f[2], f[3]});
+  }
+  return m;
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Creation
+
+namespace {
+
+// The distance behind a wall's surface at which a flat layer of Akinci boundary particles (spacing
+// sb) gives a fluid particle a radius r in front of the surface exactly the density the missing
+// half-space would: 1 - (the sum over the fluid half-space of V W). One layer on the surface itself
+// adds about 0.70 rho0 where 0.15 rho0 is missing (cubic spline, h = 4r), so a fluid at rest spacing
+// would start 55% compressed against every wall; set back by this distance (about 1.7 r), the
+// layer holds the fluid at rest density with its full stiffness.
+template <class K>
+float wall_distance(const K& k, float r, float spacing, float volume, float sb) {
+  const float h = k.h;
+  const int reach = static_cast<int>(std::ceil(h / sb)) + 2;
+  double wall = 0.0;
+  for (int i = -reach; i <= reach; ++i) {
+    for (int j = -reach; j <= reach; ++j) wall += k.w(glm::vec3(static_cast<float>(i) * sb, 0.0F, static_cast<float>(j) * sb));
+  }
+  const auto layer = [&](float dist) {
+    double sum = 0.0;
+    for (int i = -reach; i <= reach; ++i) {
+      for (int j = -reach; j <= reach; ++j) sum += k.w(glm::vec3(static_cast<float>(i) * sb, dist, static_cast<float>(j) * sb));
+    }
+    return sum / wall;
+  };
+  const int fr = static_cast<int>(std::ceil(h / spacing)) + 1;
+  double half = 0.0;
+  for (int i = -fr; i <= fr; ++i) {
+    for (int j = 0; j <= fr; ++j) {
+      for (int l = -fr; l <= fr; ++l) {
+        half += static_cast<double>(volume) *
+                k.w(glm::vec3(static_cast<float>(i) * spacing, static_cast<float>(j) * spacing, static_cast<float>(l) * spacing));
+      }
+    }
+  }
+  const double missing = std::max(0.0, 1.0 - half);
+  float lo = r, hi = h;  // layer() decreases with the distance
+  for (int it = 0; it < 40; ++it) {
+    const float mid = 0.5F * (lo + hi);
+    (layer(mid) > missing ? lo : hi) = mid;
+  }
+  return 0.5F * (lo + hi) - r;
+}
+
+// The mesh with every vertex moved by `offset` along the sum of the distinct unit normals of its
+// triangles (outward for counter-clockwise triangles): exact for boxes, whose faces then still meet.
+TriangleMesh inflate(const TriangleMesh& mesh, float offset) {
+  std::vector<std::vector<glm::vec3>> normals(mesh.positions.size());
+  for (const auto& t : mesh.triangles) {
+    const glm::vec3 n = glm::cross(mesh.positions[t[1]] - mesh.positions[t[0]], mesh.positions[t[2]] - mesh.positions[t[0]]);
+    const float len = glm::length(n);
+    if (!(len > 0.0F)) continue;
+    for (const std::uint32_t v : t) {
+      bool seen = false;
+      for (const glm::vec3& m : normals[v]) seen = seen || glm::dot(m, n / len) > 0.9999F;
+      if (!seen) normals[v].push_back(n / len);
+    }
+  }
+  TriangleMesh out = mesh;
+  for (std::size_t v = 0; v < out.positions.size(); ++v) {
+    glm::vec3 sum(0.0F);
+    for (const glm::vec3& m : normals[v]) sum += m;
+    out.positions[v] += offset * sum;
+  }
+  return out;
+}
+
+}  // namespace
+
+Result<Fluid> Fluid::create(const FluidDesc& d) {
+  const auto in = [](float v, float lo, float hi) { return std::isfinite(v) && v >= lo && v <= hi; };
+  if (!in(d.particle_radius, 1.0e-4F, 1.0F)) return fail("particleRadius: expected 1e-4 .. 1 m, found " + to_text(d.particle_radius));
+  if (!in(d.support_factor, 2.5F, 8.0F)) return fail("supportFactor: expected 2.5 .. 8, found " + to_text(d.support_factor));
+  if (!in(d.rest_density, 1.0F, 1.0e5F)) return fail("restDensity: expected 1 .. 1e5 kg/m^3, found " + to_text(d.rest_density));
+  if (!in(d.viscosity, 0.0F, 10.0F)) return fail("viscosity: expected 0 .. 10 m^2/s, found " + to_text(d.viscosity));
+  if (!in(d.mueller_viscosity, 0.0F, 1.0e4F)) return fail("muellerViscosity: expected 0 .. 1e4 Pa s, found " + to_text(d.mueller_viscosity));
+  if (!in(d.xsph, 0.0F, 1.0F)) return fail("xsph: expected 0 .. 1, found " + to_text(d.xsph));
+  if (!in(d.mueller_stiffness, 1.0e-3F, 1.0e8F)) return fail("muellerStiffness: expected > 0, found " + to_text(d.mueller_stiffness));
+  if (!in(d.tait_stiffness, 1.0e-3F, 1.0e10F)) return fail("taitStiffness: expected > 0, found " + to_text(d.tait_stiffness));
+  if (!in(d.max_density_error, 1.0e-6F, 0.5F)) return fail("maxDensityError: expected 1e-6 .. 0.5, found " + to_text(d.max_density_error));
+  if (!in(d.max_divergence_error, 1.0e-6F, 0.5F)) return fail("maxDivergenceError: expected 1e-6 .. 0.5, found " + to_text(d.max_divergence_error));
+  if (d.min_iterations < 0 || d.max_iterations < 1 || d.min_iterations > d.max_iterations) {
+    return fail("iterations: expected 0 <= minIterations <= maxIterations, found " + std::to_string(d.min_iterations) + " and " +
+                std::to_string(d.max_iterations));
+  }
+  if (!in(d.cfl, 0.01F, 1.0F)) return fail("cfl: expected 0.01 .. 1, found " + to_text(d.cfl));
+  if (!in(d.min_dt, 1.0e-7F, 1.0F) || !in(d.max_dt, d.min_dt, 1.0F)) {
+    return fail("timeStep: expected 1e-7 <= minDt <= maxDt <= 1 s, found " + to_text(d.min_dt) + " and " + to_text(d.max_dt));
+  }
+  if (!in(d.max_speed, 1.0e-3F, 1.0e6F)) return fail("maxSpeed: expected > 0 m/s, found " + to_text(d.max_speed));
+  for (int a = 0; a < 3; ++a) {
+    if (!std::isfinite(d.gravity[a]) || std::abs(d.gravity[a]) > 1.0e4F) return fail("gravity: expected finite components within 1e4 m/s^2");
+  }
+  if (d.threads < 1 || d.threads > 256) return fail("threads: expected 1 .. 256, found " + std::to_string(d.threads));
+  if (d.capacity < 1 || d.capacity > (1U << 26U)) return fail("capacity: expected 1 .. 2^26 particles, found " + std::to_string(d.capacity));
+
+  auto s = std::make_unique<State>();
+  s->d = d;
+  s->r = d.particle_radius;
+  s->spacing = 2.0F * s->r;
+  s->h = d.support_factor * s->r;
+  s->volume = s->spacing * s->spacing * s->spacing;
+  s->mass = d.rest_density * s->volume;
+  auto store = ParticleStore::create(d.capacity);
+  if (!store) return tl::unexpected(store.error());
+  s->store = std::move(*store);
+  s->c_density = *s->store.add_column("density");
+  s->c_pressure = *s->store.add_column("pressure");
+  s->c_stiffness = *s->store.add_column("dfsph_stiffness");
+  if (d.threads > 1) s->tasks = std::make_unique<TaskSystem>(d.threads);
+  if (d.structure != NeighbourStructure::HashedGrid) s->search = make_neighbour_search(d.structure);
+  return Fluid(std::move(s));
+}
+
+Fluid::Fluid(std::unique_ptr<State> s) : s_(std::move(s)) {}
+Fluid::Fluid(Fluid&&) noexcept = default;
+Fluid& Fluid::operator=(Fluid&&) noexcept = default;
+Fluid::~Fluid() = default;
+
+Status Fluid::add_boundary(const TriangleMesh& mesh, const BoundaryDesc& desc) {
+  if (s_->store.size() != 0) return fail("boundaries must be added before the fluid");
+  if (auto ok = mesh.validate(); !ok) return ok;
+  if (mesh.triangles.empty()) return fail("a boundary mesh needs at least one triangle");
+  const auto in = [](float v, float lo, float hi) { return std::isfinite(v) && v >= lo && v <= hi; };
+  if (!in(desc.restitution, 0.0F, 1.0F)) return fail("restitution: expected 0 .. 1, found " + to_text(desc.restitution));
+  if (!in(desc.friction, 0.0F, 1.0F)) return fail("friction: expected 0 .. 1, found " + to_text(desc.friction));
+  if (!in(desc.spacing, 0.25F, 2.0F)) return fail("spacing: expected 0.25 .. 2 rest spacings, found " + to_text(desc.spacing));
+  const float spacing = desc.spacing * s_->spacing;
+  if (mesh.area() / (static_cast<double>(spacing) * spacing) > 2.0e7) {
+    return fail("the mesh's area (" + to_text(mesh.area()) + " m^2) needs over 2e7 boundary particles at this spacing");
+  }
+  auto grid = TriangleGrid::build(mesh);
+  if (!grid) return tl::unexpected(grid.error());
+  // The boundary particles sit behind the surface (wall_distance): outside a container, inside an obstacle.
+  const float offset = with_kernel(s_->d.kernel, s_->d.solver, s_->h,
+                                   [&](const auto& k) { return wall_distance(k, s_->r, s_->spacing, s_->volume, spacing); });
+  s_->wall_offset = offset;
+  for (const glm::vec3& p : sample_surface(inflate(mesh, desc.container ? offset : -offset), spacing)) {
+    s_->bx.push_back(p.x);
+    s_->by.push_back(p.y);
+    s_->bz.push_back(p.z);
+  }
+  s_->meshes.push_back({std::move(*grid), desc});
+  s_->boundary_ready = false;
+  return {};
+}
+
+
+Status Fluid::State::prepare_boundary() {
+  if (boundary_ready) return {};
+  boundary_ready = true;
+  const PointSet b{bx.data(), by.data(), bz.data(), static_cast<std::uint32_t>(bx.size())};
+  if (auto ok = boundary_grid.build(b, h, pool()); !ok) return tl::unexpected(ok.error().within("boundary particles"));
+  NeighbourLists lists;
+  boundary_grid.find_all(lists, pool());
+  bvol.assign(bx.size(), 0.0F);
+  with_kernel(d.kernel, d.solver, h, [&](const auto& k) {
+    // Akinci 2012: V_b = 1 / sum_k W_bk over the boundary particles.
+    for (std::uint32_t i = 0; i < b.count; ++i) {
+      float sum = k.w_zero();
+      for (const std::uint32_t j : lists.of(i)) sum += k.w(glm::vec3(bx[i] - bx[j], by[i] - by[j], bz[i] - bz[j]));
+      bvol[i] = 1.0F / sum;
+    }
+    return 0;
+  });
+  return {};
+}
+
+Result<std::uint32_t> Fluid::add_block(const glm::vec3& lo, const glm::vec3& hi, const glm::vec3& velocity) {
+  for (int a = 0; a < 3; ++a) {
+    if (!std::isfinite(lo[a]) || !std::isfinite(hi[a]) || !(hi[a] > lo[a])) return fail("a fluid block needs finite corners with lo < hi");
+    if (!std::isfinite(velocity[a])) return fail("a fluid block's velocity must be finite");
+  }
+  const float sp = s_->spacing;
+  const glm::ivec3 n(static_cast<int>(std::floor((hi.x - lo.x) / sp + 1.0e-4F)), static_cast<int>(std::floor((hi.y - lo.y) / sp + 1.0e-4F)),
+                     static_cast<int>(std::floor((hi.z - lo.z) / sp + 1.0e-4F)));
+  const double count = static_cast<double>(std::max(n.x, 0)) * std::max(n.y, 0) * std::max(n.z, 0);
+  if (count + static_cast<double>(s_->store.size()) > s_->store.capacity()) {
+    return fail("the block holds " + to_text(count) + " particles; the fluid has room for " +
+                std::to_string(s_->store.capacity() - s_->store.size()) + " more (capacity)");
+  }
+  std::uint32_t left_out = 0;
+  for (int k = 0; k < n.z; ++k) {
+    for (int j = 0; j < n.y; ++j) {
+      for (int i = 0; i < n.x; ++i) {
+        const glm::vec3 p = lo + glm::vec3(s_->r) + sp * glm::vec3(static_cast<float>(i), static_cast<float>(j), static_cast<float>(k));
+        bool keep = true;
+        for (const BoundaryMesh& m : s_->meshes) keep = keep && inside_mesh(m.grid.mesh(), p) == m.desc.container;
+        if (!keep) {
+          ++left_out;
+          continue;
+        }
+        (void)add_particle(p, velocity);
+      }
+    }
+  }
+  return left_out;
+}
+
+Status Fluid::add_particle(const glm::vec3& position, const glm::vec3& velocity) {
+  for (int a = 0; a < 3; ++a) {
+    if (!std::isfinite(position[a]) || !std::isfinite(velocity[a])) return fail("a particle's position and velocity must be finite");
+  }
+  const auto [first, count] = s_->store.spawn(1);
+  if (count == 0) return fail("the fluid is full (capacity " + std::to_string(s_->store.capacity()) + ")");
+  ParticleStore& st = s_->store;
+  st.column(Column::PositionX)[first] = position.x;
+  st.column(Column::PositionY)[first] = position.y;
+  st.column(Column::PositionZ)[first] = position.z;
+  st.column(Column::VelocityX)[first] = velocity.x;
+  st.column(Column::VelocityY)[first] = velocity.y;
+  st.column(Column::VelocityZ)[first] = velocity.z;
+  st.column(Column::Mass)[first] = s_->mass;
+  st.column(s_->c_density)[first] = s_->d.rest_density;
+  return {};
+}
+
+// ---------------------------------------------------------------------------------------------------
+// The step
+
+Status Fluid::State::find_neighbours() {
+  if (auto ok = sorter.build(points(), h, pool()); !ok) return ok;
+  if (!sorter.was_sorted()) {
+    // Every column in Z-curve order; the grid then finds them sorted.
+    const std::vector<std::uint32_t> order(sorter.z_order().begin(), sorter.z_order().end());
+    store.permute(order);
+    if (auto ok = sorter.build(points(), h, pool()); !ok) return ok;
+  }
+  if (search) {
+    if (auto ok = search->build(points(), h, pool()); !ok) return ok;
+    search->find_all(fluid_nb, pool());
+  } else {
+    sorter.find_all(fluid_nb, pool());
+  }
+  if (!bx.empty()) boundary_grid.find(points(), boundary_nb, pool());
+  return {};
+}
+
+float Fluid::State::time_step(float sound_speed) {
+  const float* vx = store.column(Column::VelocityX).data();
+  const float* vy = store.column(Column::VelocityY).data();
+  const float* vz = store.column(Column::VelocityZ).data();
+  const double vmax2 = max([&](std::size_t b, std::size_t e) {
+    double m = 0.0;
+    for (std::size_t i = b; i < e; ++i) {
+      const float x = vx[i] + ax[i] * d.max_dt, y = vy[i] + ay[i] * d.max_dt, z = vz[i] + az[i] * d.max_dt;
+      m = std::max(m, static_cast<double>(x * x + y * y + z * z));
+    }
+    return m;
+  });
+  const float vmax = static_cast<float>(std::sqrt(vmax2));
+  float free = nominal_max_dt > 0.0F ? nominal_max_dt : d.max_dt;
+  if (vmax > 0.0F) free = std::min(free, d.cfl * spacing / vmax);
+  if (sound_speed > 0.0F) free = std::min(free, d.cfl * h / sound_speed);
+  free_dt = std::max(free, d.min_dt);
+  return std::max(std::min(free, d.max_dt), d.min_dt);
+}
+
+Status Fluid::State::move_and_collide(float dt) {
+  float* px = store.column(Column::PositionX).data();
+  float* py = store.column(Column::PositionY).data();
+  float* pz = store.column(Column::PositionZ).data();
+  float* vx = store.column(Column::VelocityX).data();
+  float* vy = store.column(Column::VelocityY).data();
+  float* vz = store.column(Column::VelocityZ).data();
+  const float limit2 = d.max_speed * d.max_speed;
+  const std::size_t n = store.size();
+  std::vector<std::uint32_t> bad((n + kGrain - 1) / kGrain, std::numeric_limits<std::uint32_t>::max());
+  const double hits = sum([&](std::size_t b, std::size_t e) {
+    double collided = 0.0;
+    for (std::size_t i = b; i < e; ++i) {
+      const glm::vec3 p0(px[i], py[i], pz[i]);
+      glm::vec3 v(vx[i], vy[i], vz[i]);
+      glm::vec3 p1 = p0 + dt * v;
+      // The earliest crossing with any mesh; the particle stops a hair before it on the side it came from.
+      for (int pass = 0; pass < 2; ++pass) {
+        float best = 2.0F;
+        glm::vec3 normal(0.0F);
+        const BoundaryDesc* hit_desc = nullptr;
+        for (const BoundaryMesh& m : meshes) {
+          if (auto hit = m.grid.first_hit(p0, p1); hit && hit->t < best) {
+            best = hit->t;
+            normal = hit->normal;
+            hit_desc = &m.desc;
+          }
+        }
+        if (hit_desc == nullptr) break;
+        collided += 1.0;
+        const glm::vec3 at = p0 + best * (p1 - p0);
+        const float vn = glm::dot(v, normal);
+        if (vn < 0.0F) {
+          const glm::vec3 tangential = v - vn * normal;
+          v = tangential * (1.0F - hit_desc->friction) - hit_desc->restitution * vn * normal;
+        }
+        p1 = at + normal * (0.5F * r);  // half a radius off the wall: at the wall itself the boundary
+                                        // particles coincide and their kernel gradients vanish
+        // A second pass checks the short way back to the wall's side (a corner may hold another wall).
+        if (pass == 0 && !meshes.empty()) {
+          bool clear = true;
+          for (const BoundaryMesh& m : meshes) clear = clear && !m.grid.first_hit(p0, p1);
+          if (clear) break;
+          p1 = p0;  // nowhere safe to go: stay
+          break;
+        }
+      }
+      px[i] = p1.x;
+      py[i] = p1.y;
+      pz[i] = p1.z;
+      vx[i] = v.x;
+      vy[i] = v.y;
+      vz[i] = v.z;
+      const float s2 = glm::dot(v, v);
+      if (!(s2 <= limit2) || !std::isfinite(p1.x) || !std::isfinite(p1.y) || !std::isfinite(p1.z)) {
+        bad[b / kGrain] = std::min(bad[b / kGrain], static_cast<std::uint32_t>(i));
+      }
+    }
+    return collided;
+  });
+  stats.collisions += static_cast<std::uint64_t>(hits);
+  for (const std::uint32_t i : bad) {
+    if (i == std::numeric_limits<std::uint32_t>::max()) continue;
+    const float sp = std::sqrt(vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]);
+    return fail("the fluid blew up at step " + std::to_string(stats.steps + 1) + " (t = " + to_text(stats.time) +
+                " s): particle " + std::to_string(i) + " at (" + to_text(px[i]) + ", " + to_text(py[i]) + ", " + to_text(pz[i]) +
+                ") m moves at " + to_text(sp) + " m/s (the limit, maxSpeed, is " + to_text(d.max_speed) +
+                " m/s); try a smaller maxDt or a stiffer solver");
+  }
+  return {};
+}
+
+template <class K>
+Status Fluid::State::run_step(const K& k) {
+  if (auto ok = prepare_boundary(); !ok) return ok;
+  if (auto ok = find_neighbours(); !ok) return ok;
+  const std::size_t n = store.size();
+  resize_scratch(n);
+  const float* px = store.column(Column::PositionX).data();
+  const float* py = store.column(Column::PositionY).data();
+  const float* pz = store.column(Column::PositionZ).data();
+  float* vx = store.column(Column::VelocityX).data();
+  float* vy = store.column(Column::VelocityY).data();
+  float* vz = store.column(Column::VelocityZ).data();
+  float* rho = store.column(c_density).data();
+  float* pressure = store.column(c_pressure).data();
+  const float rho0 = d.rest_density;
+  const float V = volume;
+  const bool has_boundary = !bx.empty();
+  const float* BX = bx.data();
+  const float* BY = by.data();
+  const float* BZ = bz.data();
+  const float* BV = bvol.data();
+  const auto rij = [&](std::size_t i, std::uint32_t j) { return glm::vec3(px[i] - px[j], py[i] - py[j], pz[i] - pz[j]); };
+  const auto rib = [&](std::size_t i, std::uint32_t b) { return glm::vec3(px[i] - BX[b], py[i] - BY[b], pz[i] - BZ[b]); };
+  const auto vel = [&](std::size_t i) { return glm::vec3(vx[i], vy[i], vz[i]); };
+
+  // Density, normalised: rho_i / rho0 = V (W(0) + sum_j W_ij) + sum_b V_b W_ib.
+  each([&](std::size_t, std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) {
+      float s = k.w_zero();
+      for (const std::uint32_t j : fluid_nb.of(static_cast<std::uint32_t>(i))) s += k.w(rij(i, j));
+      s *= V;
+      if (has_boundary) {
+        for (const std::uint32_t j : boundary_nb.of(static_cast<std::uint32_t>(i))) s += BV[j] * k.w(rib(i, j));
+      }
+      rho[i] = s * rho0;
+    }
+  });
+
+  const bool dfsph = d.solver == Solver::DfsphBender2015;
+  if (dfsph) {
+    // Bender and Koschier 2015, eq. 11, in volumes: factor_i = 1 / (|sum_j V grad W_ij + sum_b V_b grad W_ib|^2
+    // + sum_j |V grad W_ij|^2).
+    each([&](std::size_t, std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i) {
+        glm::vec3 g(0.0F);
+        float s = 0.0F;
+        for (const std::uint32_t j : fluid_nb.of(static_cast<std::uint32_t>(i))) {
+          const glm::vec3 gj = V * k.grad(rij(i, j));
+          g += gj;
+          s += glm::dot(gj, gj);
+        }
+        if (has_boundary) {
+          for (const std::uint32_t j : boundary_nb.of(static_cast<std::uint32_t>(i))) g += BV[j] * k.grad(rib(i, j));
+        }
+        const float total = glm::dot(g, g) + s;
+        factor[i] = total > 1.0e-6F ? 1.0F / total : 0.0F;
+      }
+    });
+  }
+
+  // The rate of change of the normalised density at the current velocities (>= 0 only where compressing).
+  const auto density_rate = [&](std::size_t i) {
+    const glm::vec3 vi = vel(i);
+    float s = 0.0F;
+    for (const std::uint32_t j : fluid_nb.of(static_cast<std::uint32_t>(i))) s += glm::dot(vi - vel(j), k.grad(rij(i, j)));
+    s *= V;
+    if (has_boundary) {
+      for (const std::uint32_t j : boundary_nb.of(static_cast<std::uint32_t>(i))) s += BV[j] * glm::dot(vi, k.grad(rib(i, j)));
+    }
+    return s;
+  };
+  // v_i -= dt (sum_j V (kappa_i + kappa_j) grad W_ij + kappa_i sum_b V_b grad W_ib), for every i.
+  const auto apply_kappa = [&](float dt) {
+    each([&](std::size_t, std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i) {
+        const float ki = kappa[i];
+        glm::vec3 dv(0.0F);
+        for (const std::uint32_t j : fluid_nb.of(static_cast<std::uint32_t>(i))) dv += (ki + kappa[j]) * k.grad(rij(i, j));
+        dv *= V;
+        if (has_boundary && ki != 0.0F) {
+          glm::vec3 db(0.0F);
+          for (const std::uint32_t j : boundary_nb.of(static_cast<std::uint32_t>(i))) db += BV[j] * k.grad(rib(i, j));
+          dv += ki * db;
+        }
+        tx[i] = vx[i] - dt * dv.x;
+        ty[i] = vy[i] - dt * dv.y;
+        tz[i] = vz[i] - dt * dv.z;
+      }
+    });
+    // Written after every particle has read the old velocities (Jacobi).
+    each([&](std::size_t, std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i) {
+        vx[i] = tx[i];
+        vy[i] = ty[i];
+        vz[i] = tz[i];
+      }
+    });
+  };
+  const double count = std::max<double>(1.0, static_cast<double>(n));
+
+  // Divergence solve (Bender and Koschier 2015, algorithm 2) with the last step's length.
+  int div_iterations = 0;
+  if (dfsph && d.divergence_solve && stats.steps > 0 && n > 0) {
+    const float dt = stats.dt;
+    double err = 0.0;
+    do {
+      err = sum([&](std::size_t b, std::size_t e) {
+        double s = 0.0;
+        for (std::size_t i = b; i < e; ++i) {
+          const std::uint32_t nb = fluid_nb.count(static_cast<std::uint32_t>(i)) +
+                                   (has_boundary ? boundary_nb.count(static_cast<std::uint32_t>(i)) : 0U);
+          const float rate = nb < 20 ? 0.0F : std::max(density_rate(i), 0.0F);  // only full neighbourhoods
+          kappa[i] = rate * factor[i] / dt;
+          s += rate;
+        }
+        return s;
+      }) / count * dt;
+      if (div_iterations >= 1 && err <= d.max_divergence_error) break;
+      if (div_iterations >= d.max_iterations) break;
+      apply_kappa(dt);
+      ++div_iterations;
+    } while (true);
+  }
+
+  // Non-pressure accelerations: gravity, viscosity, the push.
+  const glm::vec3 g = d.gravity;
+  const bool mueller = d.solver == Solver::WcsphMuller2003;
+  const ViscosityKernel visc_kernel(h);
+  const float nu = d.viscosity;
+  const float h2 = h * h;
+  const glm::vec3 pc = push_centre;
+  const float pr = push_radius, ps = push_strength;
+  each([&](std::size_t, std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) {
+      glm::vec3 a = g;
+      const glm::vec3 vi = vel(i);
+      if (mueller) {
+        // mu sum_j m_j (v_j - v_i) / rho_j lap W_visc, divided by rho_i.
+        glm::vec3 f(0.0F);
+        for (const std::uint32_t j : fluid_nb.of(static_cast<std::uint32_t>(i))) {
+          f += (mass / rho[j]) * visc_kernel.laplacian(rij(i, j)) * (vel(j) - vi);
+        }
+        a += d.mueller_viscosity * f / rho[i];
+      } else if (nu > 0.0F) {
+        // Monaghan 2005: 2 (d + 2) nu sum_j (m_j / rho_j) (v_ij . x_ij) / (|x_ij|^2 + 0.01 h^2) grad W_ij.
+        glm::vec3 f(0.0F);
+        for (const std::uint32_t j : fluid_nb.of(static_cast<std::uint32_t>(i))) {
+          const glm::vec3 x = rij(i, j);
+          f += ((mass / rho[j]) * glm::dot(vi - vel(j), x) / (glm::dot(x, x) + 0.01F * h2)) * k.grad(x);
+        }
+        a += 10.0F * nu * f;
+      }
+      if (ps != 0.0F) {
+        const glm::vec3 off = glm::vec3(px[i], py[i], pz[i]) - pc;
+        const float dist = glm::length(off);
+        if (dist < pr && dist > 1.0e-6F) a += (ps * (1.0F - dist / pr) / dist) * off;
+      }
+      ax[i] = a.x;
+      ay[i] = a.y;
+      az[i] = a.z;
+    }
+  });
+
+  float sound = 0.0F;
+  if (mueller) sound = std::sqrt(d.mueller_stiffness);
+  if (d.solver == Solver::WcsphBecker2007) sound = std::sqrt(7.0F * d.tait_stiffness / rho0);
+  const float dt = time_step(sound);
+
+  // v += dt a (non-pressure).
+  each([&](std::size_t, std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) {
+      vx[i] += dt * ax[i];
+      vy[i] += dt * ay[i];
+      vz[i] += dt * az[i];
+    }
+  });
+
+  int iterations = 0;
+  double error = 0.0;
+  if (dfsph) {
+    // Density solve (Bender and Koschier 2015, algorithm 3): predicted densities rho* = rho + dt Drho/Dt
+    // to rho0 on average within max_density_error.
+    // No warm start yet: every step's stiffness is built from zero (see docs/sph.md, "Known limits").
+    float* stiffness_sum = store.column(c_stiffness).data();
+    std::fill(stiffness_sum, stiffness_sum + n, 0.0F);
+    const float inv_dt2 = 1.0F / (dt * dt);
+    while (true) {
+      error = sum([&](std::size_t b, std::size_t e) {
+        double s = 0.0;
+        for (std::size_t i = b; i < e; ++i) {
+          const float predicted = std::max(rho[i] / rho0 + dt * density_rate(i), 1.0F);  // no tension
+          kappa[i] = (predicted - 1.0F) * factor[i] * inv_dt2;
+          s += predicted - 1.0F;
+        }
+        return s;
+      }) / count;
+      if (iterations >= d.min_iterations && error <= d.max_density_error) break;
+      if (iterations >= d.max_iterations) break;
+      apply_kappa(dt);
+      each([&](std::size_t, std::size_t b, std::size_t e) {
+        for (std::size_t i = b; i < e; ++i) stiffness_sum[i] += kappa[i];
+      });
+      ++iterations;
+    }
+    // The pressure these stiffnesses stand for: dt sum kappa = rho0 p / rho^2 (the symmetric pressure force).
+    each([&](std::size_t, std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i) pressure[i] = stiffness_sum[i] * rho[i] * rho[i] / rho0;
+    });
+  } else {
+    // Weakly compressible: pressure from the state equation, then the pressure acceleration.
+    each([&](std::size_t, std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i) {
+        if (mueller) {
+          pressure[i] = d.mueller_stiffness * (rho[i] - rho0);
+        } else {
+          const float ratio = std::max(rho[i] / rho0, 1.0F);
+          const float r2 = ratio * ratio, r4 = r2 * r2;
+          pressure[i] = d.tait_stiffness * (r4 * r2 * ratio - 1.0F);
+        }
+      }
+    });
+    each([&](std::size_t, std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i) {
+        glm::vec3 a(0.0F);
+        const float pi = pressure[i];
+        if (mueller) {
+          // -sum_j m_j (p_i + p_j) / (2 rho_j) grad W_spiky, and the boundary mirrored (p_b = p_i, rho_b = rho_i).
+          for (const std::uint32_t j : fluid_nb.of(static_cast<std::uint32_t>(i))) {
+            a -= (mass * (pi + pressure[j]) / (2.0F * rho[j])) * k.grad(rij(i, j));
+          }
+          if (has_boundary) {
+            for (const std::uint32_t j : boundary_nb.of(static_cast<std::uint32_t>(i))) a -= (rho0 * BV[j] * pi / rho[i]) * k.grad(rib(i, j));
+          }
+          a /= rho[i];
+        } else {
+          const float di = pi / (rho[i] * rho[i]);
+          for (const std::uint32_t j : fluid_nb.of(static_cast<std::uint32_t>(i))) {
+            a -= (mass * (di + pressure[j] / (rho[j] * rho[j]))) * k.grad(rij(i, j));
+          }
+          if (has_boundary) {
+            for (const std::uint32_t j : boundary_nb.of(static_cast<std::uint32_t>(i))) a -= (rho0 * BV[j] * di) * k.grad(rib(i, j));
+          }
+        }
+        tx[i] = vx[i] + dt * a.x;
+        ty[i] = vy[i] + dt * a.y;
+        tz[i] = vz[i] + dt * a.z;
+      }
+    });
+    each([&](std::size_t, std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i) {
+        vx[i] = tx[i];
+        vy[i] = ty[i];
+        vz[i] = tz[i];
+      }
+    });
+    error = sum([&](std::size_t b, std::size_t e) {
+      double s = 0.0;
+      for (std::size_t i = b; i < e; ++i) s += std::max(rho[i] / rho0 - 1.0F, 0.0F);
+      return s;
+    }) / count;
+  }
+
+  // XSPH: v_i += c sum_j (m_j / rho_j) (v_j - v_i) W_ij.
+  if (d.xsph > 0.0F) {
+    each([&](std::size_t, std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i) {
+        const glm::vec3 vi = vel(i);
+        glm::vec3 s(0.0F);
+        for (const std::uint32_t j : fluid_nb.of(static_cast<std::uint32_t>(i))) s += (mass / rho[j]) * k.w(rij(i, j)) * (vel(j) - vi);
+        tx[i] = vi.x + d.xsph * s.x;
+        ty[i] = vi.y + d.xsph * s.y;
+        tz[i] = vi.z + d.xsph * s.z;
+      }
+    });
+    each([&](std::size_t, std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i) {
+        vx[i] = tx[i];
+        vy[i] = ty[i];
+        vz[i] = tz[i];
+      }
+    });
+  }
+
+  if (auto ok = move_and_collide(dt); !ok) return ok;
+  stats.dt = dt;
+  stats.time += dt;
+  ++stats.steps;
+  stats.pressure_iterations = iterations;
+  stats.divergence_iterations = div_iterations;
+  stats.density_error = static_cast<float>(error);
+  stats.neighbours = fluid_nb.total();
+  stats.max_speed = static_cast<float>(std::sqrt(max([&](std::size_t b, std::size_t e) {
+    double m = 0.0;
+    for (std::size_t i = b; i < e; ++i) m = std::max(m, static_cast<double>(vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]));
+    return m;
+  })));
+  return {};
+}
+
+Status Fluid::step() {
+  if (s_->store.size() == 0) {
+    s_->stats.time += s_->d.max_dt;
+    ++s_->stats.steps;
+    s_->stats.dt = s_->d.max_dt;
+    return {};
+  }
+  return with_kernel(s_->d.kernel, s_->d.solver, s_->h, [&](const auto& k) { return s_->run_step(k); });
+}
+
+Status Fluid::advance(double seconds) {
+  if (!(seconds > 0.0) || !std::isfinite(seconds)) return fail("advance: expected a time > 0 s, found " + to_text(seconds));
+  const double end = s_->stats.time + seconds;
+  const float saved = s_->d.max_dt;
+  while (s_->stats.time < end - 1.0e-9) {
+    // The steps left are spread evenly over the time left (by the last step's length), so the last
+    // one is not a sliver.
+    const double left = end - s_->stats.time;
+    const double guess = s_->free_dt > 0.0F ? std::min(s_->free_dt, saved) : saved;
+    s_->nominal_max_dt = saved;
+    const double n = std::ceil(left / guess - 1.0e-6);
+    s_->d.max_dt = static_cast<float>(std::max(left / std::max(n, 1.0), static_cast<double>(s_->d.min_dt)));
+    s_->d.max_dt = std::min(s_->d.max_dt, static_cast<float>(left) + 1.0e-7F);
+    const Status ok = step();
+    s_->d.max_dt = saved;
+    s_->nominal_max_dt = 0.0F;
+    if (!ok) return ok;
+  }
+  return {};
+}
+
+void Fluid::set_push(const glm::vec3& centre, float radius, float strength) noexcept {
+  s_->push_centre = centre;
+  s_->push_radius = std::isfinite(radius) ? std::max(radius, 0.0F) : 0.0F;
+  s_->push_strength = std::isfinite(strength) ? strength : 0.0F;
+}
+
+std::uint32_t Fluid::size() const noexcept { return static_cast<std::uint32_t>(s_->store.size()); }
+const ParticleStore& Fluid::store() const noexcept { return s_->store; }
+std::span<const float> Fluid::density() const noexcept { return s_->store.column(s_->c_density); }
+std::span<const float> Fluid::pressure() const noexcept { return s_->store.column(s_->c_pressure); }
+std::span<const float> Fluid::boundary_x() const noexcept { return s_->bx; }
+std::span<const float> Fluid::boundary_y() const noexcept { return s_->by; }
+std::span<const float> Fluid::boundary_z() const noexcept { return s_->bz; }
+std::span<const float> Fluid::boundary_volume() const noexcept { return s_->bvol; }
+const FluidDesc& Fluid::desc() const noexcept { return s_->d; }
+const StepStats& Fluid::stats() const noexcept { return s_->stats; }
+float Fluid::particle_mass() const noexcept { return s_->mass; }
+float Fluid::support() const noexcept { return s_->h; }
+const NeighbourLists& Fluid::neighbours() const noexcept { return s_->fluid_nb; }
+
+}  // namespace kinema::sph

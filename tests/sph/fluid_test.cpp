@@ -1,0 +1,167 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: Kinema contributors
+// The fluid world: a column at rest holds rest density and hydrostatic pressure; every solver keeps a
+// collapsing column inside its tank; runs are the same bits on one and two threads; blow-ups stop
+// with the step and the particle; fluid inside an obstacle is left out; boundaries are sampled evenly.
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "kinema/sph/fluid.h"
+
+namespace kinema::sph {
+namespace {
+
+using particles::Column;
+
+Fluid tank_with_column(FluidDesc d, glm::vec3 tank, glm::vec3 column) {
+  auto f = Fluid::create(d);
+  EXPECT_TRUE(f.has_value()) << f.error().message;
+  BoundaryDesc container;
+  container.container = true;
+  EXPECT_TRUE(f->add_boundary(box_mesh(glm::vec3(0.0F), tank), container).has_value());
+  auto left_out = f->add_block(glm::vec3(0.0F), column);
+  EXPECT_TRUE(left_out.has_value());
+  EXPECT_EQ(*left_out, 0U);
+  return std::move(*f);
+}
+
+std::uint32_t outside(const Fluid& f, glm::vec3 tank) {
+  const auto& s = f.store();
+  std::uint32_t n = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const glm::vec3 p(s.column(Column::PositionX)[i], s.column(Column::PositionY)[i], s.column(Column::PositionZ)[i]);
+    if (p.x < 0.0F || p.y < 0.0F || p.z < 0.0F || p.x > tank.x || p.y > tank.y || p.z > tank.z) ++n;
+  }
+  return n;
+}
+
+TEST(Fluid, StartsAtRestDensityAgainstTheWalls) {
+  // A lattice of spacing 2r, walls a radius from the first layer: the boundary particles sit behind
+  // the walls far enough to give the missing half-space's density, so nothing starts compressed.
+  FluidDesc d;
+  d.particle_radius = 0.01F;
+  d.gravity = glm::vec3(0.0F);
+  Fluid f = tank_with_column(d, {0.2F, 0.2F, 0.2F}, {0.2F, 0.2F, 0.2F});
+  ASSERT_EQ(f.size(), 1000U);
+  ASSERT_TRUE(f.step().has_value());
+  float lo = 1e9F, hi = 0.0F;
+  for (const float rho : f.density()) {
+    lo = std::min(lo, rho);
+    hi = std::max(hi, rho);
+  }
+  EXPECT_GT(lo, 970.0F);  // corners, where three set-back walls overlap less than a half-space each
+  EXPECT_LT(hi, 1030.0F);
+}
+
+TEST(Fluid, EverySolverKeepsACollapsingColumnInItsTank) {
+  const glm::vec3 tank(0.4F, 0.25F, 0.04F);
+  for (const Solver solver : {Solver::WcsphMuller2003, Solver::WcsphBecker2007, Solver::DfsphBender2015}) {
+    FluidDesc d;
+    d.particle_radius = 0.005F;
+    d.solver = solver;
+    d.threads = 2;
+    Fluid f = tank_with_column(d, tank, {0.1F, 0.2F, 0.04F});
+    const Status ok = f.advance(0.3);
+    ASSERT_TRUE(ok.has_value()) << to_string(solver) << ": " << ok.error().message;
+    EXPECT_EQ(outside(f, tank), 0U) << to_string(solver);
+    std::printf("%s: max speed %.2f m/s after 0.3 s, %llu steps\n", std::string(to_string(solver)).c_str(), f.stats().max_speed,
+                static_cast<unsigned long long>(f.stats().steps));
+    float front = 0.0F;
+    for (const float x : f.store().column(Column::PositionX)) front = std::max(front, x);
+    EXPECT_GT(front, 0.2F) << to_string(solver) << ": the column collapsed";
+  }
+}
+
+TEST(Fluid, OneAndTwoThreadsGiveTheSameBits) {
+  const glm::vec3 tank(0.3F, 0.3F, 0.06F);
+  std::vector<float> x[2];
+  for (int t = 0; t < 2; ++t) {
+    FluidDesc d;
+    d.particle_radius = 0.005F;
+    d.threads = t + 1;
+    Fluid f = tank_with_column(d, tank, {0.1F, 0.2F, 0.06F});
+    ASSERT_TRUE(f.advance(0.05).has_value());
+    const auto px = f.store().column(Column::PositionX);
+    x[t].assign(px.begin(), px.end());
+  }
+  EXPECT_EQ(x[0], x[1]);
+}
+
+TEST(Fluid, StopsWithTheStepAndParticleWhenItBlowsUp) {
+  FluidDesc d;
+  d.particle_radius = 0.01F;
+  d.max_speed = 0.1F;  // gravity passes it within a few steps
+  Fluid f = tank_with_column(d, {0.2F, 0.4F, 0.2F}, {0.2F, 0.2F, 0.2F});
+  const Status ok = f.advance(1.0);
+  ASSERT_FALSE(ok.has_value());
+  EXPECT_NE(ok.error().message.find("blew up at step"), std::string::npos) << ok.error().message;
+  EXPECT_NE(ok.error().message.find("particle"), std::string::npos);
+  EXPECT_NE(ok.error().message.find("maxSpeed"), std::string::npos);
+}
+
+TEST(Fluid, LeavesOutFluidPlacedInsideAnObstacle) {
+  FluidDesc d;
+  d.particle_radius = 0.01F;
+  auto f = Fluid::create(d);
+  ASSERT_TRUE(f.has_value());
+  // An obstacle box [0.1, 0.2]^3 inside a block [0, 0.3]^3: lattice points at 0.01 + 0.02 k, of
+  // which 5 per axis fall inside (0.11 .. 0.19).
+  ASSERT_TRUE(f->add_boundary(box_mesh(glm::vec3(0.1F), glm::vec3(0.2F))).has_value());
+  auto left_out = f->add_block(glm::vec3(0.0F), glm::vec3(0.3F));
+  ASSERT_TRUE(left_out.has_value());
+  EXPECT_EQ(*left_out, 125U);
+  EXPECT_EQ(f->size(), 15U * 15U * 15U - 125U);
+}
+
+TEST(Fluid, RefusesBadParametersNamingThem) {
+  FluidDesc d;
+  d.particle_radius = -1.0F;
+  auto f = Fluid::create(d);
+  ASSERT_FALSE(f.has_value());
+  EXPECT_NE(f.error().message.find("particleRadius"), std::string::npos);
+  d = FluidDesc{};
+  d.cfl = std::nanf("");
+  EXPECT_FALSE(Fluid::create(d).has_value());
+  d = FluidDesc{};
+  d.min_iterations = 5;
+  d.max_iterations = 2;
+  EXPECT_FALSE(Fluid::create(d).has_value());
+  auto ok = Fluid::create(FluidDesc{});
+  ASSERT_TRUE(ok.has_value());
+  EXPECT_FALSE(ok->add_block(glm::vec3(1.0F), glm::vec3(0.0F)).has_value());
+  EXPECT_FALSE(ok->advance(-1.0).has_value());
+  d = FluidDesc{};
+  d.capacity = 100;
+  auto small = Fluid::create(d);
+  ASSERT_TRUE(small.has_value());
+  const auto full = small->add_block(glm::vec3(0.0F), glm::vec3(1.0F));
+  ASSERT_FALSE(full.has_value());
+  EXPECT_NE(full.error().message.find("capacity"), std::string::npos);
+}
+
+TEST(SampleSurface, PutsOnePointPerLatticeSiteOfABox) {
+  // A unit cube at spacing 0.25: 5 x 5 points per face, edges and corners shared:
+  // 6 * 25 - 12 * 5 + 8 = 98.
+  const auto points = sample_surface(box_mesh(glm::vec3(0.0F), glm::vec3(1.0F)), 0.25F);
+  EXPECT_EQ(points.size(), 98U);
+  for (const glm::vec3& p : points) {
+    for (int a = 0; a < 3; ++a) {
+      const float q = p[a] / 0.25F;
+      EXPECT_NEAR(q, std::round(q), 1e-4F);
+    }
+  }
+}
+
+TEST(InsideMesh, TellsInsideFromOutsideOfABox) {
+  const TriangleMesh box = box_mesh(glm::vec3(-1.0F), glm::vec3(1.0F));
+  EXPECT_TRUE(inside_mesh(box, glm::vec3(0.0F)));
+  EXPECT_TRUE(inside_mesh(box, glm::vec3(0.99F, -0.99F, 0.5F)));
+  EXPECT_FALSE(inside_mesh(box, glm::vec3(1.01F, 0.0F, 0.0F)));
+  EXPECT_FALSE(inside_mesh(box, glm::vec3(5.0F, 5.0F, 5.0F)));
+}
+
+}  // namespace
+}  // namespace kinema::sph
