@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <unordered_set>
 
 #include "kinema/core/format.h"
@@ -79,16 +80,15 @@ struct Fluid::State {
   std::vector<float> bx, by, bz, bvol;
   HashedGrid boundary_grid;
   bool boundary_ready = false;
-  float wall_offset = 0.0F;  // how far behind a mesh's surface its boundary particles sit (wall_distance)
   std::vector<BoundaryMesh> meshes;
 
-  std::vector<float> ax, ay, az, dadv, factor, kappa, ox, oy, oz, tx, ty, tz;
+  std::vector<float> ax, ay, az, factor, kappa, tx, ty, tz;
   std::vector<double> partial;  // per chunk
   StepStats stats;
   glm::vec3 push_centre{0.0F};
   float push_radius = 0.0F, push_strength = 0.0F;
-  float nominal_max_dt = 0.0F;  // max_dt before advance() shortened it
-  float free_dt = 0.0F;         // the last step's CFL length before advance() shortened it
+  float step_cap = std::numeric_limits<float>::infinity();  // advance()'s bound on the next step, s
+  float free_dt = 0.0F;  // the last step's CFL length before step_cap, s (advance()'s estimate)
 
   TaskSystem* pool() const { return tasks.get(); }
   [[nodiscard]] PointSet points() const {
@@ -96,30 +96,30 @@ struct Fluid::State {
             store.column(Column::PositionZ).data(), static_cast<std::uint32_t>(store.size())};
   }
   void resize_scratch(std::size_t n) {
-    for (auto* v : {&ax, &ay, &az, &dadv, &factor, &kappa, &ox, &oy, &oz, &tx, &ty, &tz}) v->resize(n);
+    for (auto* v : {&ax, &ay, &az, &factor, &kappa, &tx, &ty, &tz}) v->resize(n);
   }
   template <class Fn>
   void each(const Fn& fn) {
     detail::for_chunks(pool(), store.size(), kGrain, fn);
   }
-  // The sum over fixed chunks of fn(begin, end) -> double, in chunk order.
-  template <class Fn>
-  double sum(const Fn& fn) {
+  // fn(begin, end) -> double over fixed chunks, combined in chunk order (the same bits on any
+  // number of threads).
+  template <class Fn, class Combine>
+  double reduce(const Fn& fn, const Combine& combine) {
     const std::size_t n = store.size();
     partial.assign((n + kGrain - 1) / kGrain, 0.0);
     detail::for_chunks(pool(), n, kGrain, [&](std::size_t c, std::size_t b, std::size_t e) { partial[c] = fn(b, e); });
-    double s = 0.0;
-    for (const double p : partial) s += p;
-    return s;
+    double acc = 0.0;
+    for (const double p : partial) acc = combine(acc, p);
+    return acc;
+  }
+  template <class Fn>
+  double sum(const Fn& fn) {
+    return reduce(fn, [](double a, double b) { return a + b; });
   }
   template <class Fn>
   double max(const Fn& fn) {
-    const std::size_t n = store.size();
-    partial.assign((n + kGrain - 1) / kGrain, 0.0);
-    detail::for_chunks(pool(), n, kGrain, [&](std::size_t c, std::size_t b, std::size_t e) { partial[c] = fn(b, e); });
-    double m = 0.0;
-    for (const double p : partial) m = std::max(m, p);
-    return m;
+    return reduce(fn, [](double a, double b) { return std::max(a, b); });
   }
 
   Status prepare_boundary();
@@ -329,7 +329,6 @@ Status Fluid::add_boundary(const TriangleMesh& mesh, const BoundaryDesc& desc) {
   // The boundary particles sit behind the surface (wall_distance): outside a container, inside an obstacle.
   const float offset = with_kernel(s_->d.kernel, s_->d.solver, s_->h,
                                    [&](const auto& k) { return wall_distance(k, s_->r, s_->spacing, s_->volume, spacing); });
-  s_->wall_offset = offset;
   for (const glm::vec3& p : sample_surface(inflate(mesh, desc.container ? offset : -offset), spacing)) {
     s_->bx.push_back(p.x);
     s_->by.push_back(p.y);
@@ -416,9 +415,9 @@ Status Fluid::add_particle(const glm::vec3& position, const glm::vec3& velocity)
 Status Fluid::State::find_neighbours() {
   if (auto ok = sorter.build(points(), h, pool()); !ok) return ok;
   if (!sorter.was_sorted()) {
-    // Every column in Z-curve order; the grid then finds them sorted.
-    const std::vector<std::uint32_t> order(sorter.z_order().begin(), sorter.z_order().end());
-    store.permute(order);
+    // Every column in Z-curve order (the order stays valid until the next build); the grid then
+    // finds them sorted.
+    store.permute(sorter.z_order());
     if (auto ok = sorter.build(points(), h, pool()); !ok) return ok;
   }
   if (search) {
@@ -435,20 +434,21 @@ float Fluid::State::time_step(float sound_speed) {
   const float* vx = store.column(Column::VelocityX).data();
   const float* vy = store.column(Column::VelocityY).data();
   const float* vz = store.column(Column::VelocityZ).data();
+  const float ahead = std::min(d.max_dt, step_cap);  // the velocities a step from now, at most
   const double vmax2 = max([&](std::size_t b, std::size_t e) {
     double m = 0.0;
     for (std::size_t i = b; i < e; ++i) {
-      const float x = vx[i] + ax[i] * d.max_dt, y = vy[i] + ay[i] * d.max_dt, z = vz[i] + az[i] * d.max_dt;
+      const float x = vx[i] + ax[i] * ahead, y = vy[i] + ay[i] * ahead, z = vz[i] + az[i] * ahead;
       m = std::max(m, static_cast<double>(x * x + y * y + z * z));
     }
     return m;
   });
   const float vmax = static_cast<float>(std::sqrt(vmax2));
-  float free = nominal_max_dt > 0.0F ? nominal_max_dt : d.max_dt;
+  float free = d.max_dt;
   if (vmax > 0.0F) free = std::min(free, d.cfl * spacing / vmax);
   if (sound_speed > 0.0F) free = std::min(free, d.cfl * h / sound_speed);
   free_dt = std::max(free, d.min_dt);
-  return std::max(std::min(free, d.max_dt), d.min_dt);
+  return std::max(std::min(free, step_cap), d.min_dt);
 }
 
 Status Fluid::State::move_and_collide(float dt) {
@@ -460,43 +460,39 @@ Status Fluid::State::move_and_collide(float dt) {
   float* vz = store.column(Column::VelocityZ).data();
   const float limit2 = d.max_speed * d.max_speed;
   const std::size_t n = store.size();
-  std::vector<std::uint32_t> bad((n + kGrain - 1) / kGrain, std::numeric_limits<std::uint32_t>::max());
+  const std::size_t chunks = (n + kGrain - 1) / kGrain;
+  std::vector<std::uint32_t> bad(chunks, std::numeric_limits<std::uint32_t>::max());
+  std::vector<float> fastest(chunks, 0.0F);  // per chunk: the largest |v|^2 after the move
+  // The earliest crossing of p0 -> p1 with any mesh, and that mesh's description.
+  const auto earliest = [&](const glm::vec3& p0, const glm::vec3& p1, const BoundaryDesc*& desc) {
+    std::optional<TriangleGrid::Hit> best;
+    for (const BoundaryMesh& m : meshes) {
+      if (auto hit = m.grid.first_hit(p0, p1); hit && (!best || hit->t < best->t)) {
+        best = hit;
+        desc = &m.desc;
+      }
+    }
+    return best;
+  };
   const double hits = sum([&](std::size_t b, std::size_t e) {
     double collided = 0.0;
     for (std::size_t i = b; i < e; ++i) {
       const glm::vec3 p0(px[i], py[i], pz[i]);
       glm::vec3 v(vx[i], vy[i], vz[i]);
       glm::vec3 p1 = p0 + dt * v;
-      // The earliest crossing with any mesh; the particle stops a hair before it on the side it came from.
-      for (int pass = 0; pass < 2; ++pass) {
-        float best = 2.0F;
-        glm::vec3 normal(0.0F);
-        const BoundaryDesc* hit_desc = nullptr;
-        for (const BoundaryMesh& m : meshes) {
-          if (auto hit = m.grid.first_hit(p0, p1); hit && hit->t < best) {
-            best = hit->t;
-            normal = hit->normal;
-            hit_desc = &m.desc;
-          }
-        }
-        if (hit_desc == nullptr) break;
+      const BoundaryDesc* desc = nullptr;
+      if (const auto hit = earliest(p0, p1, desc)) {
         collided += 1.0;
-        const glm::vec3 at = p0 + best * (p1 - p0);
-        const float vn = glm::dot(v, normal);
+        const float vn = glm::dot(v, hit->normal);
         if (vn < 0.0F) {
-          const glm::vec3 tangential = v - vn * normal;
-          v = tangential * (1.0F - hit_desc->friction) - hit_desc->restitution * vn * normal;
+          const glm::vec3 tangential = v - vn * hit->normal;
+          v = tangential * (1.0F - desc->friction) - desc->restitution * vn * hit->normal;
         }
-        p1 = at + normal * (0.5F * r);  // half a radius off the wall: at the wall itself the boundary
-                                        // particles coincide and their kernel gradients vanish
-        // A second pass checks the short way back to the wall's side (a corner may hold another wall).
-        if (pass == 0 && !meshes.empty()) {
-          bool clear = true;
-          for (const BoundaryMesh& m : meshes) clear = clear && !m.grid.first_hit(p0, p1);
-          if (clear) break;
-          p1 = p0;  // nowhere safe to go: stay
-          break;
-        }
+        // Half a radius off the wall, on the side the particle came from: at the wall itself the
+        // boundary particles coincide and their kernel gradients vanish. Where the way there crosses
+        // another wall (a corner), the particle stays where it was.
+        p1 = p0 + hit->t * (p1 - p0) + hit->normal * (0.5F * r);
+        if (earliest(p0, p1, desc)) p1 = p0;
       }
       px[i] = p1.x;
       py[i] = p1.y;
@@ -505,6 +501,7 @@ Status Fluid::State::move_and_collide(float dt) {
       vy[i] = v.y;
       vz[i] = v.z;
       const float s2 = glm::dot(v, v);
+      fastest[b / kGrain] = std::max(fastest[b / kGrain], s2);
       if (!(s2 <= limit2) || !std::isfinite(p1.x) || !std::isfinite(p1.y) || !std::isfinite(p1.z)) {
         bad[b / kGrain] = std::min(bad[b / kGrain], static_cast<std::uint32_t>(i));
       }
@@ -520,6 +517,9 @@ Status Fluid::State::move_and_collide(float dt) {
                 ") m moves at " + to_text(sp) + " m/s (the limit, maxSpeed, is " + to_text(d.max_speed) +
                 " m/s); try a smaller maxDt or a stiffer solver");
   }
+  float top = 0.0F;
+  for (const float f : fastest) top = std::max(top, f);
+  stats.max_speed = static_cast<float>(std::sqrt(static_cast<double>(top)));
   return {};
 }
 
@@ -594,6 +594,17 @@ Status Fluid::State::run_step(const K& k) {
     }
     return s;
   };
+  // New velocities staged in tx, ty, tz by a pass that reads its neighbours' velocities, adopted
+  // only after every particle has read the old ones (Jacobi).
+  const auto adopt_staged = [&] {
+    each([&](std::size_t, std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i) {
+        vx[i] = tx[i];
+        vy[i] = ty[i];
+        vz[i] = tz[i];
+      }
+    });
+  };
   // v_i -= dt (sum_j V (kappa_i + kappa_j) grad W_ij + kappa_i sum_b V_b grad W_ib), for every i.
   const auto apply_kappa = [&](float dt) {
     each([&](std::size_t, std::size_t b, std::size_t e) {
@@ -612,14 +623,7 @@ Status Fluid::State::run_step(const K& k) {
         tz[i] = vz[i] - dt * dv.z;
       }
     });
-    // Written after every particle has read the old velocities (Jacobi).
-    each([&](std::size_t, std::size_t b, std::size_t e) {
-      for (std::size_t i = b; i < e; ++i) {
-        vx[i] = tx[i];
-        vy[i] = ty[i];
-        vz[i] = tz[i];
-      }
-    });
+    adopt_staged();
   };
   const double count = std::max<double>(1.0, static_cast<double>(n));
 
@@ -766,16 +770,10 @@ Status Fluid::State::run_step(const K& k) {
             for (const std::uint32_t j : boundary_nb.of(static_cast<std::uint32_t>(i))) a -= (rho0 * BV[j] * di) * k.grad(rib(i, j));
           }
         }
-        tx[i] = vx[i] + dt * a.x;
-        ty[i] = vy[i] + dt * a.y;
-        tz[i] = vz[i] + dt * a.z;
-      }
-    });
-    each([&](std::size_t, std::size_t b, std::size_t e) {
-      for (std::size_t i = b; i < e; ++i) {
-        vx[i] = tx[i];
-        vy[i] = ty[i];
-        vz[i] = tz[i];
+        // The pressure acceleration reads positions and pressures only, so no staging.
+        vx[i] += dt * a.x;
+        vy[i] += dt * a.y;
+        vz[i] += dt * a.z;
       }
     });
     error = sum([&](std::size_t b, std::size_t e) {
@@ -797,13 +795,7 @@ Status Fluid::State::run_step(const K& k) {
         tz[i] = vi.z + d.xsph * s.z;
       }
     });
-    each([&](std::size_t, std::size_t b, std::size_t e) {
-      for (std::size_t i = b; i < e; ++i) {
-        vx[i] = tx[i];
-        vy[i] = ty[i];
-        vz[i] = tz[i];
-      }
-    });
+    adopt_staged();
   }
 
   if (auto ok = move_and_collide(dt); !ok) return ok;
@@ -814,19 +806,15 @@ Status Fluid::State::run_step(const K& k) {
   stats.divergence_iterations = div_iterations;
   stats.density_error = static_cast<float>(error);
   stats.neighbours = fluid_nb.total();
-  stats.max_speed = static_cast<float>(std::sqrt(max([&](std::size_t b, std::size_t e) {
-    double m = 0.0;
-    for (std::size_t i = b; i < e; ++i) m = std::max(m, static_cast<double>(vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]));
-    return m;
-  })));
   return {};
 }
 
 Status Fluid::step() {
   if (s_->store.size() == 0) {
-    s_->stats.time += s_->d.max_dt;
+    const float dt = std::min(s_->d.max_dt, s_->step_cap);
+    s_->stats.time += dt;
     ++s_->stats.steps;
-    s_->stats.dt = s_->d.max_dt;
+    s_->stats.dt = dt;
     return {};
   }
   return with_kernel(s_->d.kernel, s_->d.solver, s_->h, [&](const auto& k) { return s_->run_step(k); });
@@ -835,19 +823,17 @@ Status Fluid::step() {
 Status Fluid::advance(double seconds) {
   if (!(seconds > 0.0) || !std::isfinite(seconds)) return fail("advance: expected a time > 0 s, found " + to_text(seconds));
   const double end = s_->stats.time + seconds;
-  const float saved = s_->d.max_dt;
+  const float max_dt = s_->d.max_dt;
   while (s_->stats.time < end - 1.0e-9) {
     // The steps left are spread evenly over the time left (by the last step's length), so the last
     // one is not a sliver.
     const double left = end - s_->stats.time;
-    const double guess = s_->free_dt > 0.0F ? std::min(s_->free_dt, saved) : saved;
-    s_->nominal_max_dt = saved;
+    const double guess = s_->free_dt > 0.0F ? std::min(s_->free_dt, max_dt) : max_dt;
     const double n = std::ceil(left / guess - 1.0e-6);
-    s_->d.max_dt = static_cast<float>(std::max(left / std::max(n, 1.0), static_cast<double>(s_->d.min_dt)));
-    s_->d.max_dt = std::min(s_->d.max_dt, static_cast<float>(left) + 1.0e-7F);
+    const auto even = static_cast<float>(std::max(left / std::max(n, 1.0), static_cast<double>(s_->d.min_dt)));
+    s_->step_cap = std::min(std::min(even, max_dt), static_cast<float>(left) + 1.0e-7F);
     const Status ok = step();
-    s_->d.max_dt = saved;
-    s_->nominal_max_dt = 0.0F;
+    s_->step_cap = std::numeric_limits<float>::infinity();
     if (!ok) return ok;
   }
   return {};

@@ -40,6 +40,12 @@ struct HashedGrid::Cells {
   const float* pz;
   const std::uint32_t* ids;  // original index of each sorted point, or null when the input was sorted
 
+  /// The points in curve order: the input itself when it was sorted, else the sorted copies.
+  static Cells of(const HashedGrid& g) {
+    if (g.sorted_input_) return {g, g.input_.x, g.input_.y, g.input_.z, nullptr};
+    return {g, g.sx_.data(), g.sy_.data(), g.sz_.data(), g.order_.data()};
+  }
+
   [[nodiscard]] std::uint32_t find_cell(std::uint64_t key) const noexcept {
     std::uint64_t slot = hash_slot(key, g.table_mask_);
     while (true) {
@@ -227,49 +233,35 @@ Status HashedGrid::build(PointSet points, float radius, TaskSystem* tasks) {
 }
 
 void HashedGrid::find_all(NeighbourLists& out, TaskSystem* tasks) const {
-  const std::uint32_t n = input_.count;
-  const auto cells = static_cast<std::uint32_t>(cell_key_.size());
-  constexpr std::size_t kGrain = 256;  // cells per chunk
-  const std::size_t chunks = (cells + kGrain - 1) / kGrain;
-  out.reset(n, chunks);
-  const Cells view{*this, sorted_input_ ? input_.x : sx_.data(), sorted_input_ ? input_.y : sy_.data(),
-                   sorted_input_ ? input_.z : sz_.data(), sorted_input_ ? nullptr : order_.data()};
+  const Cells view = Cells::of(*this);
   const float r2 = radius_ * radius_;
-  detail::for_chunks(tasks, cells, kGrain, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
+  constexpr std::size_t kGrain = 256;  // cells per chunk
+  detail::answer(out, tasks, input_.count, cell_key_.size(), kGrain, [&](std::size_t begin, std::size_t end, detail::ChunkWriter& w) {
     thread_local detail::Candidates cand;
-    detail::ChunkOut buf{out.chunks_[chunk]};
     for (std::size_t c = begin; c < end; ++c) {
       const std::uint64_t key = cell_key_[c];
       view.gather(detail::compact3(key), detail::compact3(key >> 1U), detail::compact3(key >> 2U), cand);
       for (std::uint32_t s = cell_start_[c]; s < cell_start_[c + 1]; ++s) {
         const std::uint32_t self = view.ids != nullptr ? view.ids[s] : s;
-        out.begin_[self] = static_cast<std::uint32_t>(buf.len);
-        out.chunk_of_[self] = static_cast<std::uint32_t>(chunk);
-        out.count_[self] = detail::collect(cand, view.px[s], view.py[s], view.pz[s], r2, self, buf);
+        w.start(self);
+        w.set_count(self, detail::collect(cand, view.px[s], view.py[s], view.pz[s], r2, self, w.out));
       }
     }
-    out.chunk_len_[chunk] = buf.len;
   });
-  out.join(tasks);
 }
 
 void HashedGrid::find(PointSet queries, NeighbourLists& out, TaskSystem* tasks) const {
-  constexpr std::size_t kGrain = 2048;
-  const std::size_t chunks = (queries.count + kGrain - 1) / kGrain;
-  out.reset(queries.count, chunks);
-  const Cells view{*this, sorted_input_ ? input_.x : sx_.data(), sorted_input_ ? input_.y : sy_.data(),
-                   sorted_input_ ? input_.z : sz_.data(), sorted_input_ ? nullptr : order_.data()};
+  const Cells view = Cells::of(*this);
   const float r2 = radius_ * radius_;
   const double inv = inv_cell_;
   const auto side = static_cast<double>(std::int64_t{1} << static_cast<unsigned>(bits_));
-  detail::for_chunks(tasks, queries.count, kGrain, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
+  constexpr std::size_t kGrain = 2048;
+  detail::answer(out, tasks, queries.count, queries.count, kGrain, [&](std::size_t begin, std::size_t end, detail::ChunkWriter& w) {
     thread_local detail::Candidates cand;
-    detail::ChunkOut buf{out.chunks_[chunk]};
     std::int64_t last[3] = {std::numeric_limits<std::int64_t>::min(), 0, 0};
-    for (std::size_t i = begin; i < end; ++i) {
-      out.begin_[i] = static_cast<std::uint32_t>(buf.len);
-      out.chunk_of_[i] = static_cast<std::uint32_t>(chunk);
-      out.count_[i] = 0;
+    for (std::size_t q = begin; q < end; ++q) {
+      const auto i = static_cast<std::uint32_t>(q);
+      w.start(i);
       if (input_.count == 0) continue;
       const double fx = std::floor(static_cast<double>(queries.x[i]) * inv) - static_cast<double>(origin_[0]);
       const double fy = std::floor(static_cast<double>(queries.y[i]) * inv) - static_cast<double>(origin_[1]);
@@ -282,12 +274,9 @@ void HashedGrid::find(PointSet queries, NeighbourLists& out, TaskSystem* tasks) 
         last[1] = c[1];
         last[2] = c[2];
       }
-      out.count_[i] = detail::collect(cand, queries.x[i], queries.y[i], queries.z[i], r2,
-                                      std::numeric_limits<std::uint32_t>::max(), buf);
+      w.set_count(i, detail::collect(cand, queries.x[i], queries.y[i], queries.z[i], r2, std::numeric_limits<std::uint32_t>::max(), w.out));
     }
-    out.chunk_len_[chunk] = buf.len;
   });
-  out.join(tasks);
 }
 
 }  // namespace kinema::sph

@@ -75,48 +75,26 @@ Status KdTree::build(PointSet points, float radius, TaskSystem* /*tasks*/) {
   return {};
 }
 
-void KdTree::find_all(NeighbourLists& out, TaskSystem* tasks) const {
-  const PointSet p = index_->points.p;
-  constexpr std::size_t kGrain = 2048;
-  const std::size_t chunks = (p.count + kGrain - 1) / kGrain;
-  out.reset(p.count, chunks);
-  const float r2 = radius_ * radius_;
-  const nanoflann::SearchParams params(32, 0.0F, false);
-  detail::for_chunks(tasks, p.count, kGrain, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
-    detail::ChunkOut buf{out.chunks_[chunk]};
-    for (std::size_t i = begin; i < end; ++i) {
-      out.begin_[i] = static_cast<std::uint32_t>(buf.len);
-      out.chunk_of_[i] = static_cast<std::uint32_t>(chunk);
-      AppendSet set{r2, static_cast<std::uint32_t>(i), &buf};
-      const float q[3] = {p.x[i], p.y[i], p.z[i]};
-      if (p.count != 0) index_->tree->findNeighbors(set, q, params);
-      out.count_[i] = set.found;
-    }
-    out.chunk_len_[chunk] = buf.len;
-  });
-  out.join(tasks);
-}
+void KdTree::find_all(NeighbourLists& out, TaskSystem* tasks) const { search(index_->points.p, true, out, tasks); }
 
-void KdTree::find(PointSet queries, NeighbourLists& out, TaskSystem* tasks) const {
-  constexpr std::size_t kGrain = 2048;
-  const std::size_t chunks = (queries.count + kGrain - 1) / kGrain;
-  out.reset(queries.count, chunks);
+void KdTree::find(PointSet queries, NeighbourLists& out, TaskSystem* tasks) const { search(queries, false, out, tasks); }
+
+// Query i's neighbours among the indexed points (without point i itself when skip_self).
+void KdTree::search(PointSet queries, bool skip_self, NeighbourLists& out, TaskSystem* tasks) const {
   const float r2 = radius_ * radius_;
   const nanoflann::SearchParams params(32, 0.0F, false);
   const bool empty = index_->points.p.count == 0;
-  detail::for_chunks(tasks, queries.count, kGrain, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
-    detail::ChunkOut buf{out.chunks_[chunk]};
-    for (std::size_t i = begin; i < end; ++i) {
-      out.begin_[i] = static_cast<std::uint32_t>(buf.len);
-      out.chunk_of_[i] = static_cast<std::uint32_t>(chunk);
-      AppendSet set{r2, std::numeric_limits<std::uint32_t>::max(), &buf};
-      const float q[3] = {queries.x[i], queries.y[i], queries.z[i]};
-      if (!empty) index_->tree->findNeighbors(set, q, params);
-      out.count_[i] = set.found;
+  constexpr std::size_t kGrain = 2048;
+  detail::answer(out, tasks, queries.count, queries.count, kGrain, [&](std::size_t begin, std::size_t end, detail::ChunkWriter& w) {
+    for (std::size_t q = begin; q < end; ++q) {
+      const auto i = static_cast<std::uint32_t>(q);
+      w.start(i);
+      AppendSet set{r2, skip_self ? i : std::numeric_limits<std::uint32_t>::max(), &w.out};
+      const float point[3] = {queries.x[i], queries.y[i], queries.z[i]};
+      if (!empty) index_->tree->findNeighbors(set, point, params);
+      w.set_count(i, set.found);
     }
-    out.chunk_len_[chunk] = buf.len;
   });
-  out.join(tasks);
 }
 
 }  // namespace kinema::sph

@@ -154,53 +154,40 @@ Box around(const float lo[3], const float hi[3], float margin) noexcept {
 }  // namespace
 
 void Octree::find_all(NeighbourLists& out, TaskSystem* tasks) const {
-  const auto n = static_cast<std::uint32_t>(sx_.size());
-  const auto leaves = static_cast<std::uint32_t>(leaves_.size());
-  constexpr std::size_t kGrain = 64;
-  const std::size_t chunks = (leaves + kGrain - 1) / kGrain;
-  out.reset(n, chunks);
   const float r2 = radius_ * radius_;
   const float margin = radius_ * (1.0F + 1.0e-4F);
-  detail::for_chunks(tasks, leaves, kGrain, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
-    thread_local detail::Candidates cand;
-    detail::ChunkOut buf{out.chunks_[chunk]};
-    for (std::size_t l = begin; l < end; ++l) {
-      const Node& leaf = nodes_[leaves_[l]];
-      gather_leaves(nodes_, around(leaf.lo, leaf.hi, margin), sx_.data(), sy_.data(), sz_.data(), order_.data(), cand);
-      for (std::uint32_t s = leaf.first; s < leaf.end; ++s) {
-        const std::uint32_t self = order_[s];
-        out.begin_[self] = static_cast<std::uint32_t>(buf.len);
-        out.chunk_of_[self] = static_cast<std::uint32_t>(chunk);
-        out.count_[self] = detail::collect(cand, sx_[s], sy_[s], sz_[s], r2, self, buf);
-      }
-    }
-    out.chunk_len_[chunk] = buf.len;
-  });
-  out.join(tasks);
+  constexpr std::size_t kGrain = 64;  // leaves per chunk
+  detail::answer(out, tasks, static_cast<std::uint32_t>(sx_.size()), leaves_.size(), kGrain,
+                 [&](std::size_t begin, std::size_t end, detail::ChunkWriter& w) {
+                   thread_local detail::Candidates cand;
+                   for (std::size_t l = begin; l < end; ++l) {
+                     const Node& leaf = nodes_[leaves_[l]];
+                     gather_leaves(nodes_, around(leaf.lo, leaf.hi, margin), sx_.data(), sy_.data(), sz_.data(), order_.data(), cand);
+                     for (std::uint32_t s = leaf.first; s < leaf.end; ++s) {
+                       const std::uint32_t self = order_[s];
+                       w.start(self);
+                       w.set_count(self, detail::collect(cand, sx_[s], sy_[s], sz_[s], r2, self, w.out));
+                     }
+                   }
+                 });
 }
 
 void Octree::find(PointSet queries, NeighbourLists& out, TaskSystem* tasks) const {
-  constexpr std::size_t kGrain = 2048;
-  const std::size_t chunks = (queries.count + kGrain - 1) / kGrain;
-  out.reset(queries.count, chunks);
   const float r2 = radius_ * radius_;
   const float margin = radius_ * (1.0F + 1.0e-4F);
   const bool empty = sx_.empty();
-  detail::for_chunks(tasks, queries.count, kGrain, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
+  constexpr std::size_t kGrain = 2048;
+  detail::answer(out, tasks, queries.count, queries.count, kGrain, [&](std::size_t begin, std::size_t end, detail::ChunkWriter& w) {
     thread_local detail::Candidates cand;
-    detail::ChunkOut buf{out.chunks_[chunk]};
-    for (std::size_t i = begin; i < end; ++i) {
-      out.begin_[i] = static_cast<std::uint32_t>(buf.len);
-      out.chunk_of_[i] = static_cast<std::uint32_t>(chunk);
-      out.count_[i] = 0;
+    for (std::size_t qi = begin; qi < end; ++qi) {
+      const auto i = static_cast<std::uint32_t>(qi);
+      w.start(i);
       if (empty) continue;
       const float q[3] = {queries.x[i], queries.y[i], queries.z[i]};
       gather_leaves(nodes_, around(q, q, margin), sx_.data(), sy_.data(), sz_.data(), order_.data(), cand);
-      out.count_[i] = detail::collect(cand, q[0], q[1], q[2], r2, std::numeric_limits<std::uint32_t>::max(), buf);
+      w.set_count(i, detail::collect(cand, q[0], q[1], q[2], r2, std::numeric_limits<std::uint32_t>::max(), w.out));
     }
-    out.chunk_len_[chunk] = buf.len;
   });
-  out.join(tasks);
 }
 
 }  // namespace kinema::sph

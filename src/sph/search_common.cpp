@@ -68,28 +68,26 @@ std::unique_ptr<NeighbourSearch> make_neighbour_search(NeighbourStructure kind) 
 
 namespace {
 void brute_force(PointSet p, PointSet q, float radius, NeighbourLists& out, bool skip_self) {
-  out.reset(q.count, 1);
-  detail::ChunkOut buf{out.chunks_[0]};
   const float r2 = radius * radius;
-  for (std::uint32_t i = 0; i < q.count; ++i) {
-    out.begin_[i] = static_cast<std::uint32_t>(buf.len);
-    out.chunk_of_[i] = 0;
-    std::uint32_t found = 0;
-    for (std::uint32_t j = 0; j < p.count; ++j) {
-      if (skip_self && j == i) continue;
-      const float dx = q.x[i] - p.x[j];
-      const float dy = q.y[i] - p.y[j];
-      const float dz = q.z[i] - p.z[j];
-      if (dx * dx + dy * dy + dz * dz < r2) {
-        buf.ensure(1);
-        buf.buf[buf.len++] = j;
-        ++found;
-      }
-    }
-    out.count_[i] = found;
-  }
-  out.chunk_len_[0] = buf.len;
-  out.join(nullptr);
+  detail::answer(out, nullptr, q.count, q.count, std::max<std::size_t>(q.count, 1),
+                 [&](std::size_t begin, std::size_t end, detail::ChunkWriter& w) {
+                   for (auto i = static_cast<std::uint32_t>(begin); i < end; ++i) {
+                     w.start(i);
+                     std::uint32_t found = 0;
+                     for (std::uint32_t j = 0; j < p.count; ++j) {
+                       if (skip_self && j == i) continue;
+                       const float dx = q.x[i] - p.x[j];
+                       const float dy = q.y[i] - p.y[j];
+                       const float dz = q.z[i] - p.z[j];
+                       if (dx * dx + dy * dy + dz * dz < r2) {
+                         w.out.ensure(1);
+                         w.out.buf[w.out.len++] = j;
+                         ++found;
+                       }
+                     }
+                     w.set_count(i, found);
+                   }
+                 });
 }
 }  // namespace
 

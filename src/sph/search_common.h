@@ -111,6 +111,35 @@ struct ChunkOut {
   }
 };
 
+/// One chunk's part of the answer: its own buffer, and per query where its list starts.
+struct ChunkWriter {
+  NeighbourLists& lists;
+  std::uint32_t chunk;
+  ChunkOut out;
+  ChunkWriter(NeighbourLists& l, std::size_t c) : lists(l), chunk(static_cast<std::uint32_t>(c)), out{l.chunks_[c]} {}
+  /// Opens query i's list (empty) at the end of the chunk's buffer.
+  void start(std::uint32_t i) {
+    lists.begin_[i] = static_cast<std::uint32_t>(out.len);
+    lists.chunk_of_[i] = chunk;
+    lists.count_[i] = 0;
+  }
+  void set_count(std::uint32_t i, std::uint32_t n) { lists.count_[i] = n; }
+};
+
+/// Fills `out` with the lists of `queries` queries: fn(begin, end, writer) handles the items
+/// [begin, end) of one chunk (items are queries, cells or leaves, `grain` to a chunk), opening each
+/// query's list with writer.start before appending to writer.out. The chunks are then joined.
+template <class Fn>
+void answer(NeighbourLists& out, TaskSystem* tasks, std::uint32_t queries, std::size_t items, std::size_t grain, const Fn& fn) {
+  out.reset(queries, (items + grain - 1) / grain);
+  for_chunks(tasks, items, grain, [&](std::size_t chunk, std::size_t begin, std::size_t end) {
+    ChunkWriter w(out, chunk);
+    fn(begin, end, w);
+    out.chunk_len_[chunk] = w.out.len;
+  });
+  out.join(tasks);
+}
+
 /// Appends the ids of the candidates within sqrt(r2) of q (strictly), except `self`; returns how many.
 std::uint32_t collect(Candidates& c, float qx, float qy, float qz, float r2, std::uint32_t self, ChunkOut& out);
 

@@ -118,7 +118,7 @@ TEST(Kernels, LaplaciansAreTheSecondDerivatives) {
       return d2 + 2 * d1 / r;
     };
     const glm::vec3 rv = along_x(static_cast<float>(r));
-    EXPECT_NEAR(p.laplacian(rv), lap(poly6), 1e-3 * std::abs(lap(poly6)) + 1e-3 * std::abs(p.lap_coef * h * h * h * h));
+    EXPECT_NEAR(p.laplacian(rv), lap(poly6), 1e-3 * std::abs(lap(poly6)) + 1e-3 * std::abs(p.grad_coef * h * h * h * h));
     EXPECT_NEAR(v.laplacian(rv), lap(visc), 2e-3 * std::abs(lap(visc)));
   }
 }

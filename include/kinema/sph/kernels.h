@@ -23,13 +23,12 @@ namespace kinema::sph {
 
 /// Mueller 2003's poly6 kernel: W = 315 / (64 pi h^9) (h^2 - r^2)^3.
 struct Poly6 {
-  float h, h2, w_coef, grad_coef, lap_coef;
+  float h, h2, w_coef, grad_coef;  // grad_coef = -945 / (32 pi h^9), the Laplacian's factor too
   explicit Poly6(float support)
       : h(support),
         h2(support * support),
         w_coef(static_cast<float>(315.0 / (64.0 * std::numbers::pi * pow9(support)))),
-        grad_coef(static_cast<float>(-945.0 / (32.0 * std::numbers::pi * pow9(support)))),
-        lap_coef(static_cast<float>(-945.0 / (32.0 * std::numbers::pi * pow9(support)))) {}
+        grad_coef(static_cast<float>(-945.0 / (32.0 * std::numbers::pi * pow9(support)))) {}
   /// W for a squared distance r2 (m^2).
   [[nodiscard]] float w_r2(float r2) const noexcept {
     if (r2 >= h2) return 0.0F;
@@ -48,7 +47,7 @@ struct Poly6 {
   [[nodiscard]] float laplacian(const glm::vec3& r) const noexcept {
     const float r2 = glm::dot(r, r);
     if (r2 >= h2) return 0.0F;
-    return lap_coef * (h2 - r2) * (3.0F * h2 - 7.0F * r2);
+    return grad_coef * (h2 - r2) * (3.0F * h2 - 7.0F * r2);
   }
   static constexpr double pow9(double x) { return x * x * x * x * x * x * x * x * x; }
 };

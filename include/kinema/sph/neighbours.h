@@ -131,6 +131,7 @@ class KdTree final : public NeighbourSearch {
   static constexpr std::uint32_t kLeafSize = 16;
 
  private:
+  void search(PointSet queries, bool skip_self, NeighbourLists& out, TaskSystem* tasks) const;
   struct Index;
   std::unique_ptr<Index> index_;
   float radius_ = 0.0F;
