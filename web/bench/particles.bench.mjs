@@ -15,7 +15,8 @@ import { fileURLToPath } from 'node:url';
 
 import { loadKinema } from '../tests/load-kinema.mjs';
 import { babylonFountain, quarksFountain } from './particle-peers.mjs';
-import { median, option } from './timing.mjs';
+import { kinemaRows as sharedRows, rateTimer } from './particle-rows.mjs';
+import { option } from './timing.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const runs = Number(option('--runs', 9));
@@ -23,31 +24,9 @@ const nativePath = option('--native', '');
 const nosimdPath = option('--nosimd', path.resolve(here, '../../build/wasm-nosimd/web/kinema_web.mjs'));
 const fountainJson = fs.readFileSync(path.resolve(here, '../../scenes/fountain.json'), 'utf8');
 
-/** Median particle updates per second of `steps` calls of step() (each returning particles stepped). */
-function rate(step, count) {
-  // Warm up for a second: V8 tiers wasm up from its baseline compiler in the background.
-  for (const end = performance.now() + 1000; performance.now() < end; ) step();
-  const t = [];
-  for (let r = 0; r < runs; r++) {
-    const t0 = performance.now();
-    const n = step();
-    t.push((n ?? count) / ((performance.now() - t0) / 1e3));
-  }
-  return median(t);
-}
+const rate = rateTimer(runs);
+const kinemaRows = (k) => sharedRows(k, fountainJson, rate);
 
-function kinemaRows(k) {
-  k.benchGravitySetup(1 << 20);
-  const gravity = rate(() => (k.benchGravityStep(10), 10 * (1 << 20)));
-  const live = k.benchFountainSetup(fountainJson, 30);
-  const fountain = rate(() => k.benchFountainStep(10));
-  const liveLarge = k.benchFountainSetup(fountainJson, 150);
-  const fountainLarge = rate(() => k.benchFountainStep(4));
-  return { gravity, fountain, live, fountainLarge, liveLarge };
-}
-
-const rows = [];
-const add = (what, where, value, note = '') => rows.push({ what, where, value, note });
 const simd = kinemaRows(await loadKinema());
 let nosimd = null;
 if (fs.existsSync(nosimdPath)) nosimd = kinemaRows(await loadKinema(nosimdPath));

@@ -6,29 +6,12 @@
 import fountainJson from '../../scenes/fountain.json?raw';
 import { loadEngine } from './engine';
 import type { KinemaModule } from './kinema';
+import { type BenchEngine, kinemaRows, rateTimer } from '../bench/particle-rows.mjs';
 
-interface BenchModule extends KinemaModule {
-  benchGravitySetup(n: number): void;
-  benchGravityStep(steps: number): number;
-  benchFountainSetup(json: string, scale: number): number;
-  benchFountainStep(steps: number): number;
-}
+interface BenchModule extends KinemaModule, BenchEngine {}
 
 const params = new URLSearchParams(location.search);
-const runs = Number(params.get('runs') ?? 9);
-const median = (a: number[]) => [...a].sort((x, y) => x - y)[Math.floor(a.length / 2)];
-
-function rate(step: () => number): number {
-  // Warm up for a second: Chromium tiers wasm up from its baseline compiler in the background.
-  for (const end = performance.now() + 1000; performance.now() < end; ) step();
-  const t: number[] = [];
-  for (let r = 0; r < runs; r++) {
-    const t0 = performance.now();
-    const n = step();
-    t.push(n / ((performance.now() - t0) / 1e3));
-  }
-  return median(t);
-}
+const rate = rateTimer(Number(params.get('runs') ?? 9));
 
 async function load(): Promise<BenchModule> {
   if (params.get('module') === 'nosimd') {
@@ -39,13 +22,6 @@ async function load(): Promise<BenchModule> {
   return (await loadEngine()) as BenchModule;
 }
 
-const k = await load();
-k.benchGravitySetup(1 << 20);
-const gravity = rate(() => (k.benchGravityStep(10), 10 * (1 << 20)));
-const live = k.benchFountainSetup(fountainJson, 30);
-const fountain = rate(() => k.benchFountainStep(10));
-const liveLarge = k.benchFountainSetup(fountainJson, 150);
-const fountainLarge = rate(() => k.benchFountainStep(4));
-const result = { gravity, fountain, live, fountainLarge, liveLarge };
+const result = kinemaRows(await load(), fountainJson, rate);
 document.getElementById('out')!.textContent = JSON.stringify(result, null, 2);
 (window as unknown as { __bench: unknown }).__bench = { done: true, result };
