@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "kinema/core/format.h"
+#include "kinema/core/radix_sort.h"
 #include "particles/vectorise.h"
 
 namespace kinema::particles {
@@ -823,19 +824,8 @@ void ParticleSystem::depth_order(const Vec3f& eye, const Vec3f& forward, std::ve
     keys_[i] = (bits & 0x80000000U) != 0U ? ~bits : bits | 0x80000000U;
     order[i] = static_cast<std::uint32_t>(i);
   }
-  // An LSD radix sort, 4 passes of 8 bits; stable, so equal depths keep store order.
-  for (int shift = 0; shift < 32; shift += 8) {
-    std::array<std::size_t, 257> count{};
-    for (std::size_t i = 0; i < n; ++i) ++count[((keys_[i] >> shift) & 0xFFU) + 1];
-    for (std::size_t b = 0; b < 256; ++b) count[b + 1] += count[b];
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t slot = count[(keys_[i] >> shift) & 0xFFU]++;
-      sort_keys_[slot] = keys_[i];
-      sort_order_[slot] = order[i];
-    }
-    keys_.swap(sort_keys_);
-    order.swap(sort_order_);
-  }
+  // Stable, so equal depths keep store order.
+  radix_sort(keys_, order, 32, sort_keys_, sort_order_);
 }
 
 Status ParticleSystem::step(float dt) {

@@ -196,7 +196,7 @@ Status HashedGrid::build(PointSet points, float radius, TaskSystem* tasks) {
   if (!sorted_input_) {
     order_.resize(n);
     for (std::uint32_t i = 0; i < n; ++i) order_[i] = i;
-    detail::radix_sort(key_, order_, 3 * bits_, key_scratch_, order_scratch_);
+    radix_sort(key_, order_, 3 * bits_, key_scratch_, order_scratch_);
     sx_.resize(n);
     sy_.resize(n);
     sz_.resize(n);

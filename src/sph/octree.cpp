@@ -65,7 +65,7 @@ Status Octree::build(PointSet points, float radius, TaskSystem* tasks) {
       order_[i] = static_cast<std::uint32_t>(i);
     }
   });
-  detail::radix_sort(key_, order_, 3 * kLevels, key_scratch_, order_scratch_);
+  radix_sort(key_, order_, 3 * kLevels, key_scratch_, order_scratch_);
   sx_.resize(n);
   sy_.resize(n);
   sz_.resize(n);

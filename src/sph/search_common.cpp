@@ -103,33 +103,6 @@ void brute_force_neighbours(PointSet points, PointSet queries, float radius, Nei
 
 namespace kinema::sph::detail {
 
-void radix_sort(std::vector<std::uint64_t>& key, std::vector<std::uint32_t>& order, int bits,
-                std::vector<std::uint64_t>& key_scratch, std::vector<std::uint32_t>& order_scratch) {
-  constexpr int kDigit = 11;
-  constexpr std::uint32_t kBuckets = 1U << kDigit;
-  const std::size_t n = key.size();
-  key_scratch.resize(n);
-  order_scratch.resize(n);
-  std::array<std::uint32_t, kBuckets> count{};
-  for (int shift = 0; shift < bits; shift += kDigit) {
-    count.fill(0);
-    for (std::size_t i = 0; i < n; ++i) ++count[(key[i] >> static_cast<unsigned>(shift)) & (kBuckets - 1)];
-    std::uint32_t sum = 0;
-    for (auto& c : count) {
-      const std::uint32_t here = c;
-      c = sum;
-      sum += here;
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::uint32_t slot = count[(key[i] >> static_cast<unsigned>(shift)) & (kBuckets - 1)]++;
-      key_scratch[slot] = key[i];
-      order_scratch[slot] = order[i];
-    }
-    key.swap(key_scratch);
-    order.swap(order_scratch);
-  }
-}
-
 namespace {
 
 // One byte per candidate: 1 when it is within the radius. A loop of its own with restrict

@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: Kinema contributors
 #pragma once
-// What the three neighbour structures share: Morton codes, a stable radix sort of (key, index)
-// pairs, the candidate buffer with its distance test, and chunked parallel loops.
+// What the three neighbour structures share: Morton codes, the candidate buffer with its distance test, and chunked parallel loops.
 #include <algorithm>
 #include <bit>
 #include <cstdint>
@@ -10,6 +9,7 @@
 #include <limits>
 #include <vector>
 
+#include "kinema/core/radix_sort.h"
 #include "kinema/core/task.h"
 #include "kinema/sph/neighbours.h"
 
@@ -38,11 +38,6 @@ inline std::uint32_t compact3(std::uint64_t a) noexcept {
 inline std::uint64_t morton3(std::uint32_t x, std::uint32_t y, std::uint32_t z) noexcept {
   return spread3(x) | (spread3(y) << 1U) | (spread3(z) << 2U);
 }
-
-/// Sorts key[0..n) with order[] along (stable, least significant digit first) over the low `bits`
-/// bits; scratch vectors are resized as needed. order must hold the initial indices.
-void radix_sort(std::vector<std::uint64_t>& key, std::vector<std::uint32_t>& order, int bits,
-                std::vector<std::uint64_t>& key_scratch, std::vector<std::uint32_t>& order_scratch);
 
 /// Runs fn(chunk, begin, end) over [0, count) in chunks of `grain`, on the task system when there is
 /// one. Chunk c covers [c * grain, min(count, (c + 1) * grain)).
