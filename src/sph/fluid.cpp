@@ -46,9 +46,25 @@ bool solver_from_string(std::string_view name, Solver& s) noexcept {
   return true;
 }
 
+std::string_view to_string(LinearSolver s) noexcept { return s == LinearSolver::Jacobi ? "jacobi" : "cg"; }
+
+bool linear_solver_from_string(std::string_view name, LinearSolver& s) noexcept {
+  if (name == "jacobi") {
+    s = LinearSolver::Jacobi;
+  } else if (name == "cg") {
+    s = LinearSolver::ConjugateGradient;
+  } else {
+    return false;
+  }
+  return true;
+}
+
 namespace {
 
 constexpr std::size_t kGrain = 1024;  // particles per chunk of every parallel loop
+// A particle at this fraction of rest density or more is in the bulk: the walls' hydrostatic share
+// acts on it (below it, at the free surface or in spray, there is no column above it to hold up).
+constexpr float kBulk = 0.99F;
 
 struct BoundaryMesh {
   TriangleGrid grid;
@@ -71,7 +87,7 @@ struct Fluid::State {
   FluidDesc d;
   float r = 0.0F, h = 0.0F, spacing = 0.0F, volume = 0.0F, mass = 0.0F;
   ParticleStore store;
-  std::size_t c_density = 0, c_pressure = 0, c_stiffness = 0;
+  std::size_t c_density = 0, c_pressure = 0, c_stiffness = 0, c_div_stiffness = 0;
   std::unique_ptr<TaskSystem> tasks;
   HashedGrid sorter;                        // the Z-curve order, and the search when structure is the grid
   std::unique_ptr<NeighbourSearch> search;  // the k-d tree or the octree, when chosen
@@ -82,7 +98,8 @@ struct Fluid::State {
   bool boundary_ready = false;
   std::vector<BoundaryMesh> meshes;
 
-  std::vector<float> ax, ay, az, factor, kappa, tx, ty, tz;
+  std::vector<float> ax, ay, az, factor, kappa, tx, ty, tz, gbx, gby, gbz, hbx, hby, hbz, cg_b, cg_r, cg_p, cg_q;
+  std::vector<std::uint8_t> active;
   std::vector<double> partial;  // per chunk
   StepStats stats;
   glm::vec3 push_centre{0.0F};
@@ -96,7 +113,8 @@ struct Fluid::State {
             store.column(Column::PositionZ).data(), static_cast<std::uint32_t>(store.size())};
   }
   void resize_scratch(std::size_t n) {
-    for (auto* v : {&ax, &ay, &az, &factor, &kappa, &tx, &ty, &tz}) v->resize(n);
+    for (auto* v : {&ax, &ay, &az, &factor, &kappa, &tx, &ty, &tz, &gbx, &gby, &gbz, &hbx, &hby, &hbz, &cg_b, &cg_r, &cg_p, &cg_q}) v->resize(n);
+    active.resize(n);
   }
   template <class Fn>
   void each(const Fn& fn) {
@@ -133,8 +151,9 @@ struct Fluid::State {
 // ---------------------------------------------------------------------------------------------------
 // Surfaces, boxes, inside tests
 
-std::vector<glm::vec3> sample_surface(const TriangleMesh& mesh, float spacing) {
-  std::vector<glm::vec3> out;
+namespace {
+// sample_surface, and the area each point stands for: its lattice cell, |e1 x e2| / (n1 n2).
+void sample_surface(const TriangleMesh& mesh, float spacing, std::vector<glm::vec3>& out, std::vector<float>* areas) {
   std::unordered_set<std::uint64_t> seen;
   const double quantum = static_cast<double>(spacing) * 1.0e-3;
   const auto key = [&](const glm::vec3& p) {
@@ -158,15 +177,25 @@ std::vector<glm::vec3> sample_surface(const TriangleMesh& mesh, float spacing) {
     const glm::vec3 e1 = v[(corner + 1) % 3] - a, e2 = v[(corner + 2) % 3] - a;
     const int n1 = std::max(1, static_cast<int>(std::ceil(glm::length(e1) / spacing - 1.0e-4F)));
     const int n2 = std::max(1, static_cast<int>(std::ceil(glm::length(e2) / spacing - 1.0e-4F)));
+    const float cell = glm::length(glm::cross(e1, e2)) / static_cast<float>(n1 * n2);
     for (int i = 0; i <= n1; ++i) {
       for (int j = 0; j <= n2; ++j) {
         const float u = static_cast<float>(i) / static_cast<float>(n1), w = static_cast<float>(j) / static_cast<float>(n2);
         if (u + w > 1.0F + 1.0e-5F) break;
         const glm::vec3 p = a + u * e1 + w * e2;
-        if (seen.insert(key(p)).second) out.push_back(p);
+        if (seen.insert(key(p)).second) {
+          out.push_back(p);
+          if (areas != nullptr) areas->push_back(cell);
+        }
       }
     }
   }
+}
+}  // namespace
+
+std::vector<glm::vec3> sample_surface(const TriangleMesh& mesh, float spacing) {
+  std::vector<glm::vec3> out;
+  sample_surface(mesh, spacing, out, nullptr);
   return out;
 }
 
@@ -196,46 +225,6 @@ TriangleMesh box_mesh(const glm::vec3& lo, const glm::vec3& hi) {
 // Creation
 
 namespace {
-
-// The distance behind a wall's surface at which a flat layer of Akinci boundary particles (spacing
-// sb) gives a fluid particle a radius r in front of the surface exactly the density the missing
-// half-space would: 1 - (the sum over the fluid half-space of V W). One layer on the surface itself
-// adds about 0.70 rho0 where 0.15 rho0 is missing (cubic spline, h = 4r), so a fluid at rest spacing
-// would start 55% compressed against every wall; set back by this distance (about 1.7 r), the
-// layer holds the fluid at rest density with its full stiffness.
-template <class K>
-float wall_distance(const K& k, float r, float spacing, float volume, float sb) {
-  const float h = k.h;
-  const int reach = static_cast<int>(std::ceil(h / sb)) + 2;
-  double wall = 0.0;
-  for (int i = -reach; i <= reach; ++i) {
-    for (int j = -reach; j <= reach; ++j) wall += k.w(glm::vec3(static_cast<float>(i) * sb, 0.0F, static_cast<float>(j) * sb));
-  }
-  const auto layer = [&](float dist) {
-    double sum = 0.0;
-    for (int i = -reach; i <= reach; ++i) {
-      for (int j = -reach; j <= reach; ++j) sum += k.w(glm::vec3(static_cast<float>(i) * sb, dist, static_cast<float>(j) * sb));
-    }
-    return sum / wall;
-  };
-  const int fr = static_cast<int>(std::ceil(h / spacing)) + 1;
-  double half = 0.0;
-  for (int i = -fr; i <= fr; ++i) {
-    for (int j = 0; j <= fr; ++j) {
-      for (int l = -fr; l <= fr; ++l) {
-        half += static_cast<double>(volume) *
-                k.w(glm::vec3(static_cast<float>(i) * spacing, static_cast<float>(j) * spacing, static_cast<float>(l) * spacing));
-      }
-    }
-  }
-  const double missing = std::max(0.0, 1.0 - half);
-  float lo = r, hi = h;  // layer() decreases with the distance
-  for (int it = 0; it < 40; ++it) {
-    const float mid = 0.5F * (lo + hi);
-    (layer(mid) > missing ? lo : hi) = mid;
-  }
-  return 0.5F * (lo + hi) - r;
-}
 
 // The mesh with every vertex moved by `offset` along the sum of the distinct unit normals of its
 // triangles (outward for counter-clockwise triangles): exact for boxes, whose faces then still meet.
@@ -302,6 +291,7 @@ Result<Fluid> Fluid::create(const FluidDesc& d) {
   s->c_density = *s->store.add_column("density");
   s->c_pressure = *s->store.add_column("pressure");
   s->c_stiffness = *s->store.add_column("dfsph_stiffness");
+  s->c_div_stiffness = *s->store.add_column("dfsph_divergence_stiffness");
   if (d.threads > 1) s->tasks = std::make_unique<TaskSystem>(d.threads);
   if (d.structure != NeighbourStructure::HashedGrid) s->search = make_neighbour_search(d.structure);
   return Fluid(std::move(s));
@@ -326,13 +316,24 @@ Status Fluid::add_boundary(const TriangleMesh& mesh, const BoundaryDesc& desc) {
   }
   auto grid = TriangleGrid::build(mesh);
   if (!grid) return tl::unexpected(grid.error());
-  // The boundary particles sit behind the surface (wall_distance): outside a container, inside an obstacle.
-  const float offset = with_kernel(s_->d.kernel, s_->d.solver, s_->h,
-                                   [&](const auto& k) { return wall_distance(k, s_->r, s_->spacing, s_->volume, spacing); });
-  for (const glm::vec3& p : sample_surface(inflate(mesh, desc.container ? offset : -offset), spacing)) {
-    s_->bx.push_back(p.x);
-    s_->by.push_back(p.y);
-    s_->bz.push_back(p.z);
+  // Boundary particles in layers behind the surface (outside a container, inside an obstacle), at
+  // depths sb/2, 3 sb/2, ... for as far as the kernel reaches: the fluid's lattice continued into the
+  // wall, so that a fluid particle at a wall has the neighbourhood it would have inside the fluid.
+  // Each stands for its lattice cell's area times the layers' spacing: on the fluid's lattice,
+  // exactly a fluid particle's volume (Akinci et al. estimate the volume from the neighbours' kernel
+  // sum, 1 / sum_k W_bk, which suits one layer but undercounts where layers overlap at edges).
+  std::vector<glm::vec3> points;
+  std::vector<float> areas;
+  for (float depth = 0.5F * spacing; depth < s_->h; depth += spacing) {
+    points.clear();
+    areas.clear();
+    sample_surface(inflate(mesh, desc.container ? depth : -depth), spacing, points, &areas);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      s_->bx.push_back(points[i].x);
+      s_->by.push_back(points[i].y);
+      s_->bz.push_back(points[i].z);
+      s_->bvol.push_back(areas[i] * spacing);
+    }
   }
   s_->meshes.push_back({std::move(*grid), desc});
   s_->boundary_ready = false;
@@ -345,18 +346,6 @@ Status Fluid::State::prepare_boundary() {
   boundary_ready = true;
   const PointSet b{bx.data(), by.data(), bz.data(), static_cast<std::uint32_t>(bx.size())};
   if (auto ok = boundary_grid.build(b, h, pool()); !ok) return tl::unexpected(ok.error().within("boundary particles"));
-  NeighbourLists lists;
-  boundary_grid.find_all(lists, pool());
-  bvol.assign(bx.size(), 0.0F);
-  with_kernel(d.kernel, d.solver, h, [&](const auto& k) {
-    // Akinci 2012: V_b = 1 / sum_k W_bk over the boundary particles.
-    for (std::uint32_t i = 0; i < b.count; ++i) {
-      float sum = k.w_zero();
-      for (const std::uint32_t j : lists.of(i)) sum += k.w(glm::vec3(bx[i] - bx[j], by[i] - by[j], bz[i] - bz[j]));
-      bvol[i] = 1.0F / sum;
-    }
-    return 0;
-  });
   return {};
 }
 
@@ -562,37 +551,67 @@ Status Fluid::State::run_step(const K& k) {
   });
 
   const bool dfsph = d.solver == Solver::DfsphBender2015;
-  if (dfsph) {
-    // Bender and Koschier 2015, eq. 11, in volumes: factor_i = 1 / (|sum_j V grad W_ij + sum_b V_b grad W_ib|^2
-    // + sum_j |V grad W_ij|^2).
+  const glm::vec3 g = d.gravity;
+  // The walls. A boundary particle stands for fluid at the pressure its fluid neighbour i would see
+  // there: p_b = p_i + rho0 g . (x_b - x_i) (the pressure mirrored, plus the hydrostatic rise into the
+  // wall, as Adami, Hu and Adams 2012 extrapolate it). In the stiffness units of the symmetric force
+  // (kappa = rho0 p / rho^2) its share of particle i's pressure acceleration is then
+  //   sum_b V_b (kappa_i + kappa_b) grad W_ib = 2 kappa_i gb_i + hb_i,
+  // gb_i = sum_b V_b grad W_ib, hb_i = sum_b V_b (g . (x_b - x_i)) grad W_ib: a fluid at rest against a
+  // wall then sees a pressure field with no kink at the wall, and a column stands still at exactly
+  // the hydrostatic pressure. hb_i acts only in the bulk (a lone droplet by a wall has no column above).
+  if (has_boundary) {
     each([&](std::size_t, std::size_t b, std::size_t e) {
       for (std::size_t i = b; i < e; ++i) {
-        glm::vec3 g(0.0F);
+        glm::vec3 gs(0.0F), hs(0.0F);
+        for (const std::uint32_t j : boundary_nb.of(static_cast<std::uint32_t>(i))) {
+          const glm::vec3 x = rib(i, j);
+          const glm::vec3 gw = BV[j] * k.grad(x);
+          gs += gw;
+          hs -= glm::dot(g, x) * gw;
+        }
+        gbx[i] = gs.x;
+        gby[i] = gs.y;
+        gbz[i] = gs.z;
+        const bool bulk = rho[i] >= kBulk * rho0;
+        hbx[i] = bulk ? hs.x : 0.0F;
+        hby[i] = bulk ? hs.y : 0.0F;
+        hbz[i] = bulk ? hs.z : 0.0F;
+      }
+    });
+  } else {
+    for (auto* v : {&gbx, &gby, &gbz, &hbx, &hby, &hbz}) std::fill(v->begin(), v->end(), 0.0F);
+  }
+  const auto gb = [&](std::size_t i) { return glm::vec3(gbx[i], gby[i], gbz[i]); };
+  if (dfsph) {
+    // Bender and Koschier 2015, eq. 11, with the mirrored walls: factor_i is the inverse diagonal of
+    // the pressure system below, 1 / (|g_i + 2 gb_i|^2 + sum_j |V grad W_ij|^2) with g_i = sum_j V grad W_ij.
+    each([&](std::size_t, std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i) {
+        glm::vec3 gf(0.0F);
         float s = 0.0F;
         for (const std::uint32_t j : fluid_nb.of(static_cast<std::uint32_t>(i))) {
           const glm::vec3 gj = V * k.grad(rij(i, j));
-          g += gj;
+          gf += gj;
           s += glm::dot(gj, gj);
         }
-        if (has_boundary) {
-          for (const std::uint32_t j : boundary_nb.of(static_cast<std::uint32_t>(i))) g += BV[j] * k.grad(rib(i, j));
-        }
-        const float total = glm::dot(g, g) + s;
+        const glm::vec3 w = gb(i);
+        const glm::vec3 a = gf + 2.0F * w;
+        const float total = glm::dot(a, a) + s;
         factor[i] = total > 1.0e-6F ? 1.0F / total : 0.0F;
       }
     });
   }
 
-  // The rate of change of the normalised density at the current velocities (>= 0 only where compressing).
+  // The rate of change of the normalised density at the current velocities (> 0 where compressing):
+  // sum_j V (v_i - v_j) . grad W_ij, and the walls' mirror particles moving at -v_i (no-slip ghosts,
+  // as Adami et al. mirror them), 2 v_i . gb_i. With the walls' pressure above this is the transpose
+  // of the pressure gradient, so the system both DFSPH solves is symmetric.
   const auto density_rate = [&](std::size_t i) {
     const glm::vec3 vi = vel(i);
     float s = 0.0F;
     for (const std::uint32_t j : fluid_nb.of(static_cast<std::uint32_t>(i))) s += glm::dot(vi - vel(j), k.grad(rij(i, j)));
-    s *= V;
-    if (has_boundary) {
-      for (const std::uint32_t j : boundary_nb.of(static_cast<std::uint32_t>(i))) s += BV[j] * glm::dot(vi, k.grad(rib(i, j)));
-    }
-    return s;
+    return s * V + 2.0F * glm::dot(vi, gb(i));
   };
   // New velocities staged in tx, ty, tz by a pass that reads its neighbours' velocities, adopted
   // only after every particle has read the old ones (Jacobi).
@@ -605,34 +624,170 @@ Status Fluid::State::run_step(const K& k) {
       }
     });
   };
-  // v_i -= dt (sum_j V (kappa_i + kappa_j) grad W_ij + kappa_i sum_b V_b grad W_ib), for every i.
-  const auto apply_kappa = [&](float dt) {
+  // The pressure-stiffness gradient (G x)_i = sum_j V (x_i + x_j) grad W_ij + x_i gb_i into tx, ty, tz:
+  // the velocity change of stiffnesses x over a step dt is -dt G x.
+  const auto gradient = [&](const float* x) {
     each([&](std::size_t, std::size_t b, std::size_t e) {
       for (std::size_t i = b; i < e; ++i) {
-        const float ki = kappa[i];
-        glm::vec3 dv(0.0F);
-        for (const std::uint32_t j : fluid_nb.of(static_cast<std::uint32_t>(i))) dv += (ki + kappa[j]) * k.grad(rij(i, j));
-        dv *= V;
-        if (has_boundary && ki != 0.0F) {
-          glm::vec3 db(0.0F);
-          for (const std::uint32_t j : boundary_nb.of(static_cast<std::uint32_t>(i))) db += BV[j] * k.grad(rib(i, j));
-          dv += ki * db;
-        }
-        tx[i] = vx[i] - dt * dv.x;
-        ty[i] = vy[i] - dt * dv.y;
-        tz[i] = vz[i] - dt * dv.z;
+        const float xi = x[i];
+        glm::vec3 u(0.0F);
+        for (const std::uint32_t j : fluid_nb.of(static_cast<std::uint32_t>(i))) u += (xi + x[j]) * k.grad(rij(i, j));
+        u = u * V + (2.0F * xi) * gb(i);
+        tx[i] = u.x;
+        ty[i] = u.y;
+        tz[i] = u.z;
       }
     });
-    adopt_staged();
   };
+  // v -= dt G x, for every i.
+  const auto apply_stiffness = [&](const float* x, float dt) {
+    gradient(x);
+    each([&](std::size_t, std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i) {
+        vx[i] -= dt * tx[i];
+        vy[i] -= dt * ty[i];
+        vz[i] -= dt * tz[i];
+      }
+    });
+  };
+  const auto apply_kappa = [&](float dt) { apply_stiffness(kappa.data(), dt); };
   const double count = std::max<double>(1.0, static_cast<double>(n));
+
+  // The pressure system of both solves, (G^T G) x = b on the active particles (x = 0 on the rest):
+  // G^T is the divergence D u_i = sum_j V (u_i - u_j) . grad W_ij + u_i . gb_i, so the matrix is
+  // symmetric and positive semi-definite, and the DFSPH factor is its inverse diagonal. Bender and
+  // Koschier solve it by Jacobi steps, which carry information one neighbourhood per iteration, so a
+  // column L particles tall needs on the order of L^2 of them; conjugate gradients (preconditioned by
+  // the factor) need on the order of L, at the same two neighbour passes per iteration.
+  //
+  // out = D G in, on the active particles only when `masked`.
+  const auto product = [&](const float* in, float* out, bool masked) {
+    gradient(in);
+    const std::uint8_t* act = active.data();
+    each([&](std::size_t, std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i) {
+        if (masked && act[i] == 0) {
+          out[i] = 0.0F;
+          continue;
+        }
+        const glm::vec3 ui(tx[i], ty[i], tz[i]);
+        float s = 0.0F;
+        for (const std::uint32_t j : fluid_nb.of(static_cast<std::uint32_t>(i))) {
+          s += glm::dot(ui - glm::vec3(tx[j], ty[j], tz[j]), k.grad(rij(i, j)));
+        }
+        out[i] = s * V + 2.0F * glm::dot(ui, gb(i));
+      }
+    });
+  };
+  // Conjugate gradients on the active set, preconditioned by the factor. x holds the start (the warm
+  // start) on entry and the solution on exit; cg_b and active are set. Stops once the residual times
+  // `scale` (the density deviation it leaves) is at most tol on average over all particles and at
+  // most 10 tol at every particle (after min_it iterations).
+  const auto solve_cg = [&](float* x, float scale, float tol, int min_it, int max_it) {
+    const float* B = cg_b.data();
+    float* R = cg_r.data();
+    float* P = cg_p.data();
+    float* Q = cg_q.data();
+    const std::uint8_t* act = active.data();
+    product(x, Q, true);
+    double rz = sum([&](std::size_t b, std::size_t e) {
+      double s = 0.0;
+      for (std::size_t i = b; i < e; ++i) {
+        R[i] = act[i] != 0 ? B[i] - Q[i] : 0.0F;
+        P[i] = factor[i] * R[i];
+        s += static_cast<double>(R[i]) * P[i];
+      }
+      return s;
+    });
+    const auto converged = [&] {
+      const double mean = sum([&](std::size_t b, std::size_t e) {
+        double s = 0.0;
+        for (std::size_t i = b; i < e; ++i) s += std::fabs(R[i]);
+        return s;
+      }) * scale / count;
+      if (mean > tol) return false;
+      return max([&](std::size_t b, std::size_t e) {
+               double m = 0.0;
+               for (std::size_t i = b; i < e; ++i) m = std::max(m, static_cast<double>(std::fabs(R[i])));
+               return m;
+             }) * scale <= 10.0 * tol;
+    };
+    int it = 0;
+    while (it < max_it && (it < min_it || !converged()) && rz > 0.0) {
+      product(P, Q, true);
+      const double pq = sum([&](std::size_t b, std::size_t e) {
+        double s = 0.0;
+        for (std::size_t i = b; i < e; ++i) s += static_cast<double>(P[i]) * Q[i];
+        return s;
+      });
+      if (!(pq > 0.0)) break;
+      const auto alpha = static_cast<float>(rz / pq);
+      const double rz_next = sum([&](std::size_t b, std::size_t e) {
+        double s = 0.0;
+        for (std::size_t i = b; i < e; ++i) {
+          x[i] += alpha * P[i];
+          R[i] -= alpha * Q[i];
+          s += static_cast<double>(R[i]) * factor[i] * R[i];
+        }
+        return s;
+      });
+      const auto beta = static_cast<float>(rz_next / rz);
+      rz = rz_next;
+      each([&](std::size_t, std::size_t b, std::size_t e) {
+        for (std::size_t i = b; i < e; ++i) P[i] = factor[i] * R[i] + beta * P[i];
+      });
+      ++it;
+    }
+    return it;
+  };
+  // The active-set loop around it: `deviation` (per particle, the density deviation before the solve,
+  // in the units of the residual) compresses inactive particles too once the active ones push;
+  // those the solution compresses by more than tol join and the solve goes on from there.
+  const auto solve = [&](float* x, const float* deviation, float scale, float tol, int min_it, int max_it) {
+    int it = 0;
+    for (int round = 0; round < 4; ++round) {
+      it += solve_cg(x, scale, tol, round == 0 ? min_it : 0, max_it - it);
+      if (it >= max_it) break;
+      product(x, cg_q.data(), false);
+      const float* Q = cg_q.data();
+      const double joined = sum([&](std::size_t b, std::size_t e) {
+        double s = 0.0;
+        for (std::size_t i = b; i < e; ++i) {
+          if (active[i] == 0 && (deviation[i] - Q[i]) * scale > tol) {
+            active[i] = 1;
+            cg_b[i] = deviation[i];
+            s += 1.0;
+          }
+        }
+        return s;
+      });
+      if (joined == 0.0) break;
+    }
+    return it;
+  };
 
   // Divergence solve (Bender and Koschier 2015, algorithm 2) with the last step's length.
   int div_iterations = 0;
   if (dfsph && d.divergence_solve && stats.steps > 0 && n > 0) {
     const float dt = stats.dt;
     double err = 0.0;
-    do {
+    if (d.linear_solver == LinearSolver::ConjugateGradient) {
+      // (G^T G) x = D v / dt where the fluid compresses in a full neighbourhood, from the last step's x.
+      float* x = store.column(c_div_stiffness).data();
+      each([&](std::size_t, std::size_t b, std::size_t e) {
+        for (std::size_t i = b; i < e; ++i) {
+          const std::uint32_t nb = fluid_nb.count(static_cast<std::uint32_t>(i)) +
+                                   (has_boundary ? boundary_nb.count(static_cast<std::uint32_t>(i)) : 0U);
+          const float rate = nb < 20 ? 0.0F : density_rate(i);  // only full neighbourhoods
+          active[i] = rate > 0.0F ? 1 : 0;
+          kappa[i] = rate / dt;
+          cg_b[i] = std::max(rate, 0.0F) / dt;
+          if (!d.warm_start || rate <= 0.0F) x[i] = 0.0F;
+        }
+      });
+      div_iterations = solve(x, kappa.data(), dt * dt, d.max_divergence_error, 1, d.max_iterations);
+      apply_stiffness(x, dt);
+    } else do {
       err = sum([&](std::size_t b, std::size_t e) {
         double s = 0.0;
         for (std::size_t i = b; i < e; ++i) {
@@ -651,8 +806,8 @@ Status Fluid::State::run_step(const K& k) {
     } while (true);
   }
 
-  // Non-pressure accelerations: gravity, viscosity, the push.
-  const glm::vec3 g = d.gravity;
+  // Non-pressure accelerations: gravity, the walls' hydrostatic share (hb; WcsphMuller2003's force is
+  // half the symmetric one, so half of it), viscosity, the push.
   const bool mueller = d.solver == Solver::WcsphMuller2003;
   const ViscosityKernel visc_kernel(h);
   const float nu = d.viscosity;
@@ -661,7 +816,7 @@ Status Fluid::State::run_step(const K& k) {
   const float pr = push_radius, ps = push_strength;
   each([&](std::size_t, std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) {
-      glm::vec3 a = g;
+      glm::vec3 a = g - (mueller ? 0.5F : 1.0F) * glm::vec3(hbx[i], hby[i], hbz[i]);
       const glm::vec3 vi = vel(i);
       if (mueller) {
         // mu sum_j m_j (v_j - v_i) / rho_j lap W_visc, divided by rho_i.
@@ -709,10 +864,51 @@ Status Fluid::State::run_step(const K& k) {
   if (dfsph) {
     // Density solve (Bender and Koschier 2015, algorithm 3): predicted densities rho* = rho + dt Drho/Dt
     // to rho0 on average within max_density_error.
-    // No warm start yet: every step's stiffness is built from zero (see docs/sph.md, "Known limits").
+    if (d.linear_solver == LinearSolver::ConjugateGradient) {
+      // (G^T G) x = (rho* / rho0 - 1) / dt^2 where the predicted density rho* is above rest (the rest
+      // keep x = 0, as Jacobi's clamp keeps them; those the solution compresses join), from the last
+      // step's x. The mean |residual| dt^2 is the mean density deviation left, in compression and in
+      // expansion, so the stop is stricter than Jacobi's.
+      float* x = store.column(c_stiffness).data();
+      const float inv_dt2 = 1.0F / (dt * dt);
+      each([&](std::size_t, std::size_t b, std::size_t e) {
+        for (std::size_t i = b; i < e; ++i) {
+          const float predicted = rho[i] / rho0 + dt * density_rate(i);
+          const bool on = predicted > 1.0F;
+          active[i] = on ? 1 : 0;
+          kappa[i] = (predicted - 1.0F) * inv_dt2;
+          cg_b[i] = on ? (predicted - 1.0F) * inv_dt2 : 0.0F;
+          if (!d.warm_start || !on) x[i] = 0.0F;
+        }
+      });
+      iterations = solve(x, kappa.data(), dt * dt, d.max_density_error, d.min_iterations, d.max_iterations);
+      apply_stiffness(x, dt);
+      const float* R = cg_r.data();
+      error = sum([&](std::size_t b, std::size_t e) {
+        double s = 0.0;
+        for (std::size_t i = b; i < e; ++i) s += std::max(R[i] * dt * dt, 0.0F);
+        return s;
+      }) / count;
+    } else {
+    // Warm start (as SPlisHSPlasH does): half of each particle's last stiffness, only where it is
+    // compressing now. The stiffness is dt-independent (it is rho0 p / rho^2), so it carries over a
+    // change of step; it lives in a store column, so the Z-order permutation moves it along.
     float* stiffness_sum = store.column(c_stiffness).data();
-    std::fill(stiffness_sum, stiffness_sum + n, 0.0F);
     const float inv_dt2 = 1.0F / (dt * dt);
+    if (d.warm_start) {
+      each([&](std::size_t, std::size_t b, std::size_t e) {
+        for (std::size_t i = b; i < e; ++i) {
+          const bool compressing = rho[i] / rho0 + dt * density_rate(i) > 1.0F;
+          kappa[i] = compressing ? 0.5F * stiffness_sum[i] : 0.0F;
+        }
+      });
+      apply_kappa(dt);
+      each([&](std::size_t, std::size_t b, std::size_t e) {
+        for (std::size_t i = b; i < e; ++i) stiffness_sum[i] = kappa[i];
+      });
+    } else {
+      std::fill(stiffness_sum, stiffness_sum + n, 0.0F);
+    }
     while (true) {
       error = sum([&](std::size_t b, std::size_t e) {
         double s = 0.0;
@@ -731,9 +927,10 @@ Status Fluid::State::run_step(const K& k) {
       });
       ++iterations;
     }
+    }
     // The pressure these stiffnesses stand for: dt sum kappa = rho0 p / rho^2 (the symmetric pressure force).
     each([&](std::size_t, std::size_t b, std::size_t e) {
-      for (std::size_t i = b; i < e; ++i) pressure[i] = stiffness_sum[i] * rho[i] * rho[i] / rho0;
+      for (std::size_t i = b; i < e; ++i) pressure[i] = store.column(c_stiffness)[i] * rho[i] * rho[i] / rho0;
     });
   } else {
     // Weakly compressible: pressure from the state equation, then the pressure acceleration.
@@ -767,7 +964,7 @@ Status Fluid::State::run_step(const K& k) {
             a -= (mass * (di + pressure[j] / (rho[j] * rho[j]))) * k.grad(rij(i, j));
           }
           if (has_boundary) {
-            for (const std::uint32_t j : boundary_nb.of(static_cast<std::uint32_t>(i))) a -= (rho0 * BV[j] * di) * k.grad(rib(i, j));
+            for (const std::uint32_t j : boundary_nb.of(static_cast<std::uint32_t>(i))) a -= (2.0F * rho0 * BV[j] * di) * k.grad(rib(i, j));
           }
         }
         // The pressure acceleration reads positions and pressures only, so no staging.

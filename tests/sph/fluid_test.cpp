@@ -39,21 +39,56 @@ std::uint32_t outside(const Fluid& f, glm::vec3 tank) {
 }
 
 TEST(Fluid, StartsAtRestDensityAgainstTheWalls) {
-  // A lattice of spacing 2r, walls a radius from the first layer: the boundary particles sit behind
-  // the walls far enough to give the missing half-space's density, so nothing starts compressed.
-  FluidDesc d;
-  d.particle_radius = 0.01F;
-  d.gravity = glm::vec3(0.0F);
-  Fluid f = tank_with_column(d, {0.2F, 0.2F, 0.2F}, {0.2F, 0.2F, 0.2F});
-  ASSERT_EQ(f.size(), 1000U);
-  ASSERT_TRUE(f.step().has_value());
-  float lo = 1e9F, hi = 0.0F;
-  for (const float rho : f.density()) {
-    lo = std::min(lo, rho);
-    hi = std::max(hi, rho);
+  // A lattice of spacing 2r filling a closed box, its outer layer a radius from the walls: the
+  // boundary particles continue the lattice into the walls (layers at r and 3r behind them, with a
+  // fluid particle's volume), so the particles at the faces, edges and corners have the density of
+  // those inside, and that is rest density (the lattice's mass gives rho0).
+  for (const KernelKind kernel : {KernelKind::CubicSpline, KernelKind::WendlandQuinticC2}) {
+    FluidDesc d;
+    d.particle_radius = 0.01F;
+    d.kernel = kernel;
+    d.gravity = glm::vec3(0.0F);
+    Fluid f = tank_with_column(d, {0.2F, 0.2F, 0.2F}, {0.2F, 0.2F, 0.2F});
+    ASSERT_EQ(f.size(), 1000U);
+    ASSERT_TRUE(f.step().has_value());
+    float lo = 1e9F, hi = 0.0F;
+    for (const float rho : f.density()) {
+      lo = std::min(lo, rho);
+      hi = std::max(hi, rho);
+    }
+    EXPECT_LT(hi - lo, 0.5F) << to_string(kernel) << ": walls, edges and corners differ from the inside";
+    // The lattice's own kernel sum at h = 2 spacings: 1.000 for the cubic spline, 1.034 for Wendland's
+    // (within the quadrature tolerances the kernels' lattice test allows, 2% and 5%).
+    EXPECT_NEAR(lo, kernel == KernelKind::CubicSpline ? 1000.0F : 1034.0F, 2.0F) << to_string(kernel);
   }
-  EXPECT_GT(lo, 970.0F);  // corners, where three set-back walls overlap less than a half-space each
-  EXPECT_LT(hi, 1030.0F);
+}
+
+TEST(Fluid, AShallowColumnHoldsTheHydrostaticPressure) {
+  // 12 layers in a tank 10 particles square, DFSPH: after 0.5 s the pressure averaged over the bottom
+  // layer is rho0 g (H - r) (its particles' depth), within 5%, and the column has not compressed
+  // (its top layer where it started, within a quarter of a spacing). With a single Akinci layer and
+  // p_b = p_i alone at the walls the bottom pressure came out 1.5 rho0 g H.
+  FluidDesc d;
+  d.particle_radius = 0.005F;
+  d.threads = 2;
+  const float s = 2.0F * d.particle_radius, width = 10.0F * s, height = 12.0F * s;
+  Fluid f = tank_with_column(d, {width, 2.0F * height, width}, {width, height, width});
+  ASSERT_TRUE(f.advance(0.5).has_value());
+  const auto& st = f.store();
+  double bottom = 0.0, top = 0.0;
+  int count = 0;
+  for (std::size_t i = 0; i < st.size(); ++i) {
+    const float y = st.column(Column::PositionY)[i];
+    top = std::max<double>(top, y);
+    if (y < s) {
+      bottom += f.pressure()[i];
+      ++count;
+    }
+  }
+  ASSERT_GT(count, 80);
+  const double expected = 1000.0 * 9.81 * (height - d.particle_radius);
+  EXPECT_NEAR(bottom / count / expected, 1.0, 0.05);
+  EXPECT_NEAR(top, height - d.particle_radius, 0.25 * s);
 }
 
 TEST(Fluid, EverySolverKeepsACollapsingColumnInItsTank) {

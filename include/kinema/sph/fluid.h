@@ -44,6 +44,13 @@ class TaskSystem;
 namespace kinema::sph {
 
 enum class Solver : std::uint8_t { WcsphMuller2003, WcsphBecker2007, DfsphBender2015 };
+/// How DFSPH solves its two pressure systems: the Jacobi iteration of Bender and Koschier's paper (and
+/// SPlisHSPlasH; the default), or conjugate gradients preconditioned by the same factor, with an
+/// active set for the free surface (information crosses the fluid in fewer iterations; see docs/sph.md).
+enum class LinearSolver : std::uint8_t { Jacobi, ConjugateGradient };
+/// "jacobi", "cg".
+[[nodiscard]] std::string_view to_string(LinearSolver s) noexcept;
+[[nodiscard]] bool linear_solver_from_string(std::string_view name, LinearSolver& s) noexcept;
 /// "mueller2003", "becker2007", "dfsph".
 [[nodiscard]] std::string_view to_string(Solver s) noexcept;
 [[nodiscard]] bool solver_from_string(std::string_view name, Solver& s) noexcept;
@@ -78,6 +85,11 @@ struct FluidDesc {
   int min_iterations = 2;
   int max_iterations = 100;
   bool divergence_solve = true;
+  LinearSolver linear_solver = LinearSolver::Jacobi;
+  /// DFSPH: start each solve from the last step's stiffnesses (half of them, where compressing, for
+  /// Jacobi as SPlisHSPlasH does; all of them for conjugate gradients); without it a tall column's
+  /// pressure is rebuilt from zero every step.
+  bool warm_start = true;
 
   /// The time step: the CFL condition dt = cfl 2r / v_max (and, for the weakly compressible
   /// solvers, cfl h / c with c the speed of sound), within [min_dt, max_dt] seconds.
