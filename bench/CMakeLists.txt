@@ -18,3 +18,8 @@ add_executable(kinema_integrator_error integrator_error.cpp)
 target_link_libraries(kinema_integrator_error PRIVATE kinema::particles)
 add_executable(kinema_sph_bench sph_bench.cpp)
 target_link_libraries(kinema_sph_bench PRIVATE kinema::sph benchmark::benchmark)
+
+# The fluid's validation runs (dam break against Martin and Moyce, hydrostatic column); CSV for
+# scripts/plot-sph-validation.mjs. Not a test: minutes per run.
+add_executable(kinema_sph_validation sph_validation.cpp)
+target_link_libraries(kinema_sph_validation PRIVATE kinema::sph)

@@ -2,8 +2,8 @@
 # SPDX-License-Identifier: MIT
 # SPDX-FileCopyrightText: Kinema contributors
 # Builds the libFuzzer targets (clang, ASan+UBSan) and runs them for SECONDS in all (default 30;
-# two thirds to the animation readers, a third to the particle scene and OBJ readers) over seed
-# corpora: the shipped clips, the shared glTF samples, the shipped particle scenes and a small OBJ
+# two thirds to the animation readers, a third to the particle and fluid scene, OBJ and PLY readers)
+# over seed corpora: the shipped clips, the shared glTF samples, the shipped scenes, the shipped PLY and a small OBJ
 # (copied into build/fuzz/ with the reader byte in front, never into the project).
 # Exits non-zero on a crash, leaving the crashing input in build/fuzz/.
 set -euo pipefail
@@ -37,7 +37,13 @@ if [ -d "$shared" ]; then
 fi
 particles=build/fuzz/particles-corpus
 mkdir -p "$particles"
-for f in scenes/*.json; do { printf '\x00'; cat "$f"; } >"$particles/$(basename "$f").0"; done
+for f in scenes/*.json; do
+  case "$f" in
+    scenes/fluid-*) { printf '\x03'; cat "$f"; } >"$particles/$(basename "$f").3" ;;
+    *) { printf '\x00'; cat "$f"; } >"$particles/$(basename "$f").0" ;;
+  esac
+done
+for f in scenes/meshes/*.ply; do { printf '\x02'; cat "$f"; } >"$particles/$(basename "$f").2"; done
 printf '\x01v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nf 1 2 3 4\nf -5 -4 -1\nf 1/1/1 2/2/2 5//3\n' >"$particles/quad.obj.1"
 cd build/fuzz
 ./tests/fuzz/kinema_anim_fuzz -max_total_time="$((seconds * 2 / 3))" -max_len=65536 -timeout=10 -print_final_stats=1 corpus 2>&1 | tail -n 12

@@ -80,5 +80,6 @@ elseif(KINEMA_WASM_BUILD_DIR)
 endif()
 
 kinema_add_test_suite(kinema_sph_tests
-  SOURCES sph/fluid_test.cpp sph/kernels_test.cpp sph/neighbours_test.cpp
+  SOURCES sph/fluid_test.cpp sph/kernels_test.cpp sph/neighbours_test.cpp sph/scene_test.cpp
   DEPENDS kinema::sph)
+target_compile_definitions(kinema_sph_tests PRIVATE KINEMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

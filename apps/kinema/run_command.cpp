@@ -7,36 +7,133 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "kinema/particles/frame_io.h"
 #include "kinema/particles/scene_json.h"
+#include "kinema/sph/scene.h"
 
 namespace kinema::cli {
 
 CLI::App* add_run_command(CLI::App& app, RunOptions& o) {
-  CLI::App* cmd = app.add_subcommand("run", "Run a particle scene (scenes/*.json) and write a file per frame");
+  CLI::App* cmd = app.add_subcommand("run", "Run a particle or fluid scene (scenes/*.json) and write a file per frame");
   cmd->footer(
-      "Writes DIR/frame_00000.ply (binary PLY: x y z, vx vy vz, sRGB colour and alpha, size) or .csv per\n"
-      "frame with --out DIR, and prints a JSON summary {\"scene\", \"frames\", \"particles\", \"maxParticles\",\n"
-      "\"seconds\", ...}. A progress bar goes to stderr when it is a terminal. A bad scene gets an error\n"
-      "naming the JSON path of the bad field, exit status 2, and nothing written; a simulation that blows\n"
-      "up stops with the step and the particle named (status 3), keeping the frames already written.");
-  cmd->add_option("scene", o.scene, "a particle scene JSON file")->required();
+      "Writes DIR/frame_00000.ply per frame with --out DIR: for a particle scene binary PLY (x y z, vx vy vz,\n"
+      "sRGB colour and alpha, size) or .csv; for a fluid scene (\"format\": \"kinema-fluid\") binary PLY\n"
+      "(x y z, vx vy vz, density, pressure) or legacy VTK for ParaView (--format vtk). Prints a JSON summary\n"
+      "{\"scene\", \"frames\", \"particles\", \"seconds\", ...}. A progress bar goes to stderr when it is a\n"
+      "terminal. A bad scene gets an error naming the JSON path of the bad field, exit status 2, and nothing\n"
+      "written; a simulation that blows up stops with the step and the particle named (status 3), keeping\n"
+      "the frames already written.");
+  cmd->add_option("scene", o.scene, "a particle or fluid scene JSON file")->required();
   cmd->add_option("--frames", o.frames, "frames to run (default: the scene's)");
   cmd->add_option("--out", o.out, "folder for the frame files");
-  cmd->add_option("--format", o.format, "ply (default) or csv");
+  cmd->add_option("--format", o.format, "ply (default), csv (particles) or vtk (fluids)");
   cmd->add_option("--threads", o.threads, "threads for each step (default: the scene's; 0: one per hardware thread)");
   return cmd;
 }
 
+namespace {
+
+int fail_with(const std::string& m, int code = 2) {
+  std::cerr << "kinema run: " << m << "\n";
+  return code;
+}
+
+// The scene's "format" field, if the file is a JSON object that has one.
+std::string scene_format(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "";
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  return j.is_object() && j.contains("format") && j["format"].is_string() ? j["format"].get<std::string>() : "";
+}
+
+void progress(bool bar, int done_frames, int frames, std::size_t particles) {
+  if (!bar || (done_frames % 4 != 0 && done_frames != frames)) return;
+  const int width = 40, done = done_frames * width / frames;
+  std::cerr << "\r[" << std::string(static_cast<std::size_t>(done), '#') << std::string(static_cast<std::size_t>(width - done), '.') << "] "
+            << done_frames << "/" << frames << " frames, " << particles << " particles" << std::flush;
+}
+
+Status make_folder(const std::string& out) {
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec || !std::filesystem::is_directory(out)) return fail("--out: cannot make the folder " + out);
+  return {};
+}
+
+int run_fluid(const RunOptions& o) {
+  if (o.format != "ply" && o.format != "vtk") return fail_with("--format: expected ply or vtk for a fluid scene, found \"" + o.format + "\"");
+  auto scene = sph::read_fluid_scene_file(o.scene);
+  if (!scene) return fail_with(scene.error().message);
+  if (o.threads < -1 || o.threads > 256) return fail_with("--threads: expected 0 (one per hardware thread) to 256");
+  if (o.threads >= 0) scene->fluid.threads = o.threads == 0 ? static_cast<int>(std::max(1U, std::thread::hardware_concurrency())) : o.threads;
+  const int frames = o.frames > 0 ? o.frames : scene->frames;
+  auto run = sph::FluidRun::create(*scene);
+  if (!run) return fail_with(o.scene + ": " + run.error().message);
+  if (run->left_out() > 0) {
+    std::cerr << "kinema run: warning: " << run->left_out() << " fluid particles were placed inside a solid and left out\n";
+  }
+  if (!o.out.empty()) {
+    if (auto ok = make_folder(o.out); !ok) return fail_with(ok.error().message);
+  }
+  const auto format = o.format == "vtk" ? sph::FluidFrameFormat::Vtk : sph::FluidFrameFormat::Ply;
+  const bool bar = isatty(STDERR_FILENO) != 0;
+  const auto start = std::chrono::steady_clock::now();
+  double error_sum = 0.0, iterations = 0.0;
+  float error_max = 0.0F;
+  std::uint64_t last_steps = 0;
+  for (int f = 0; f < frames; ++f) {
+    if (auto ok = run->frame(); !ok) {
+      if (bar) std::cerr << "\n";
+      return fail_with(o.scene + ": frame " + std::to_string(f) + ": " + ok.error().message, 3);
+    }
+    const sph::StepStats& s = run->fluid().stats();
+    error_sum += s.density_error;
+    error_max = std::max(error_max, s.density_error);
+    iterations += s.pressure_iterations;
+    last_steps = s.steps;
+    if (!o.out.empty()) {
+      char name[64];
+      std::snprintf(name, sizeof name, "frame_%05d.%s", f, o.format.c_str());
+      if (auto ok = sph::write_fluid_frame((std::filesystem::path(o.out) / name).string(), run->fluid(), format); !ok) {
+        return fail_with(ok.error().message);
+      }
+    }
+    progress(bar, f + 1, frames, run->fluid().size());
+  }
+  if (bar) std::cerr << "\n";
+  const sph::FluidDesc& d = run->fluid().desc();
+  nlohmann::ordered_json summary;
+  summary["scene"] = scene->name;
+  summary["frames"] = frames;
+  summary["simulatedSeconds"] = run->fluid().stats().time;
+  summary["particles"] = run->fluid().size();
+  summary["leftOut"] = run->left_out();
+  summary["solver"] = sph::to_string(d.solver);
+  summary["steps"] = last_steps;
+  summary["meanDensityError"] = error_sum / std::max(frames, 1);
+  summary["maxDensityError"] = error_max;
+  summary["meanPressureIterations"] = iterations / std::max(frames, 1);
+  summary["collisions"] = run->fluid().stats().collisions;
+  summary["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!o.out.empty()) {
+    summary["out"] = o.out;
+    summary["format"] = o.format;
+  }
+  std::cout << summary.dump() << "\n";
+  return 0;
+}
+
+}  // namespace
+
 int run_run_command(const RunOptions& o) {
-  const auto error = [](const std::string& m, int code = 2) {
-    std::cerr << "kinema run: " << m << "\n";
-    return code;
-  };
+  const auto error = [](const std::string& m, int code = 2) { return fail_with(m, code); };
+  if (scene_format(o.scene) == "kinema-fluid") return run_fluid(o);
   if (o.format != "ply" && o.format != "csv") return error("--format: expected ply or csv, found \"" + o.format + "\"");
   if (o.frames < 0 || o.frames > 10'000'000) return error("--frames: expected 1 to 10000000");
   auto scene = particles::read_scene_file(o.scene);
@@ -47,9 +144,7 @@ int run_run_command(const RunOptions& o) {
   auto system = particles::ParticleSystem::create(scene->system);
   if (!system) return error(o.scene + ": " + system.error().message);
   if (!o.out.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(o.out, ec);
-    if (ec || !std::filesystem::is_directory(o.out)) return error("--out: cannot make the folder " + o.out);
+    if (auto ok = make_folder(o.out); !ok) return error(ok.error().message);
   }
   const auto format = o.format == "csv" ? particles::FrameFormat::Csv : particles::FrameFormat::Ply;
   const bool bar = isatty(STDERR_FILENO) != 0;
@@ -68,11 +163,7 @@ int run_run_command(const RunOptions& o) {
         return error(ok.error().message);
       }
     }
-    if (bar && (f % 4 == 0 || f + 1 == frames)) {
-      const int width = 40, done = (f + 1) * width / frames;
-      std::cerr << "\r[" << std::string(static_cast<std::size_t>(done), '#') << std::string(static_cast<std::size_t>(width - done), '.')
-                << "] " << (f + 1) << "/" << frames << " frames, " << system->store().size() << " particles" << std::flush;
-    }
+    progress(bar, f + 1, frames, system->store().size());
   }
   if (bar) std::cerr << "\n";
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 
 namespace kinema {
 
@@ -24,6 +25,14 @@ Status write_file_atomically(const std::string& path, std::string_view bytes) {
     return fail(path + ": cannot replace the file");
   }
   return {};
+}
+
+Result<std::string> read_whole_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return fail(path + ": cannot open the file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
 }
 
 }  // namespace kinema

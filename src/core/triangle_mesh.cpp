@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: Kinema contributors
 #include "kinema/core/triangle_mesh.h"
+#include "kinema/core/file.h"
 
 #include <algorithm>
 #include <charconv>
@@ -118,11 +119,9 @@ Result<TriangleMesh> obj_from_text(std::string_view text, const std::string& nam
 }
 
 Result<TriangleMesh> read_obj_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return fail(path + ": cannot open the file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return obj_from_text(buffer.str(), path);
+  auto bytes = read_whole_file(path);
+  if (!bytes) return tl::unexpected(bytes.error());
+  return obj_from_text(*bytes, path);
 }
 
 Result<SurfaceSampler> SurfaceSampler::build(const TriangleMesh& mesh) {

@@ -8,47 +8,22 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/json_fields.h"
+
 #include "kinema/anim/color.h"
+#include "kinema/core/file.h"
 
 namespace kinema::particles {
 namespace {
 
 using nlohmann::json;
-
-std::string show(const json& j) {
-  std::string s = j.dump();
-  return s.size() > 40 ? s.substr(0, 37) + "..." : s;
-}
-
-tl::unexpected<Error> wrong(const std::string& path, const std::string& expected, const json& found) {
-  return fail(path + ": expected " + expected + ", found " + show(found));
-}
-
-Status known(const json& j, const std::string& path, std::initializer_list<const char*> fields) {
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    bool ok = false;
-    for (const char* f : fields) ok |= it.key() == f;
-    if (!ok) return fail((path.empty() ? "" : path + ".") + it.key() + ": not a field here (a misspelling?)");
-  }
-  return {};
-}
-
-#define KINEMA_TRY(expr)              \
-  if (auto ok_ = (expr); !ok_) return tl::unexpected(ok_.error())
-
-Status number(const json& j, const std::string& path, float& out) {
-  if (!j.is_number() || !std::isfinite(j.get<double>())) return wrong(path, "a number", j);
-  out = j.get<float>();
-  return {};
-}
-
-Status vec3(const json& j, const std::string& path, Vec3f& out) {
-  if (!j.is_array() || j.size() != 3) return wrong(path, "[x, y, z]", j);
-  KINEMA_TRY(number(j[0], path + "[0]", out.x));
-  KINEMA_TRY(number(j[1], path + "[1]", out.y));
-  KINEMA_TRY(number(j[2], path + "[2]", out.z));
-  return {};
-}
+using json_fields::boolean;
+using json_fields::integer;
+using json_fields::known;
+using json_fields::number;
+using json_fields::show;
+using json_fields::vec3;
+using json_fields::wrong;
 
 // A random attribute: a number (no variance), [mean, variance] or {"mean": m, "variance": v}.
 Status range(const json& j, const std::string& path, Range& out) {
@@ -68,61 +43,10 @@ Status range(const json& j, const std::string& path, Range& out) {
   return wrong(path, "a number, [mean, variance] or {\"mean\", \"variance\"}", j);
 }
 
-Status boolean(const json& j, const std::string& path, bool& out) {
-  if (!j.is_boolean()) return wrong(path, "true or false", j);
-  out = j.get<bool>();
-  return {};
-}
-
-Status integer(const json& j, const std::string& path, int& out, long long lo, long long hi) {
-  if (!j.is_number_integer() || j.get<long long>() < lo || j.get<long long>() > hi) {
-    return wrong(path, "an integer from " + std::to_string(lo) + " to " + std::to_string(hi), j);
-  }
-  out = static_cast<int>(j.get<long long>());
-  return {};
-}
-
-// A triangle mesh: {"obj": "file.obj"} (relative to the scene's folder) or {"vertices": [[x, y, z],
-// ...], "triangles": [[a, b, c], ...]}, optionally moved by "position" and scaled by "scale" first.
 Result<std::shared_ptr<const TriangleMesh>> mesh(const json& j, const std::string& path, const std::string& base) {
-  if (!j.is_object()) return wrong(path, "{\"obj\": file} or {\"vertices\", \"triangles\"}", j);
-  KINEMA_TRY(known(j, path, {"obj", "vertices", "triangles", "position", "scale"}));
-  TriangleMesh m;
-  if (j.contains("obj")) {
-    if (!j["obj"].is_string()) return wrong(path + ".obj", "a file name", j["obj"]);
-    const std::string file = j["obj"].get<std::string>();
-    const std::string full = file.starts_with('/') || base.empty() ? file : base + "/" + file;
-    auto read = read_obj_file(full);
-    if (!read) return tl::unexpected(read.error().within(path + ".obj"));
-    m = std::move(*read);
-  } else {
-    if (!j.contains("vertices") || !j["vertices"].is_array()) return wrong(path + ".vertices", "an array of [x, y, z]", j.value("vertices", json()));
-    if (!j.contains("triangles") || !j["triangles"].is_array()) return wrong(path + ".triangles", "an array of [a, b, c]", j.value("triangles", json()));
-    for (std::size_t k = 0; k < j["vertices"].size(); ++k) {
-      Vec3f v;
-      KINEMA_TRY(vec3(j["vertices"][k], path + ".vertices[" + std::to_string(k) + "]", v));
-      m.positions.push_back({v.x, v.y, v.z});
-    }
-    for (std::size_t k = 0; k < j["triangles"].size(); ++k) {
-      const json& t = j["triangles"][k];
-      const std::string at = path + ".triangles[" + std::to_string(k) + "]";
-      if (!t.is_array() || t.size() != 3) return wrong(at, "[a, b, c] vertex indices", t);
-      std::array<std::uint32_t, 3> tri{};
-      for (std::size_t c = 0; c < 3; ++c) {
-        if (!t[c].is_number_unsigned() || t[c].get<unsigned long long>() >= m.positions.size()) {
-          return wrong(at + "[" + std::to_string(c) + "]", "a vertex index below " + std::to_string(m.positions.size()), t[c]);
-        }
-        tri[c] = static_cast<std::uint32_t>(t[c].get<unsigned long long>());
-      }
-      m.triangles.push_back(tri);
-    }
-    if (m.triangles.empty()) return fail(path + ".triangles: expected at least one triangle");
-  }
-  Vec3f offset;
-  float scale = 1.0F;
-  if (j.contains("position")) KINEMA_TRY(vec3(j["position"], path + ".position", offset));
-  if (j.contains("scale")) KINEMA_TRY(number(j["scale"], path + ".scale", scale));
-  return std::make_shared<const TriangleMesh>(m.transformed({offset.x, offset.y, offset.z}, scale));
+  auto m = json_fields::mesh(j, path, base);
+  if (!m) return tl::unexpected(m.error());
+  return std::make_shared<const TriangleMesh>(std::move(*m));
 }
 
 Status emitter(const json& j, const std::string& path, const std::string& base, Emitter& e) {
@@ -499,12 +423,10 @@ Result<Scene> scene_from_json_text(std::string_view text, const std::string& bas
 }
 
 Result<Scene> read_scene_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return fail(path + ": cannot open the file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
+  auto bytes = read_whole_file(path);
+  if (!bytes) return tl::unexpected(bytes.error());
   const std::size_t slash = path.find_last_of('/');
-  auto scene = scene_from_json_text(buffer.str(), slash == std::string::npos ? "." : path.substr(0, slash));
+  auto scene = scene_from_json_text(*bytes, slash == std::string::npos ? "." : path.substr(0, slash));
   if (!scene) return tl::unexpected(scene.error().within(path));
   return scene;
 }

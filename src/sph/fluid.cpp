@@ -65,6 +65,9 @@ constexpr std::size_t kGrain = 1024;  // particles per chunk of every parallel l
 // A particle at this fraction of rest density or more is in the bulk: the walls' hydrostatic share
 // acts on it (below it, at the free surface or in spray, there is no column above it to hold up).
 constexpr float kBulk = 0.99F;
+// DFSPH's divergence solve works on particles with at least this many neighbours (fluid and boundary):
+// inside the fluid or at a wall, not at the free surface (about 30 in the bulk at h = 4r).
+constexpr std::uint32_t kFullNeighbourhood = 20;
 
 struct BoundaryMesh {
   TriangleGrid grid;
@@ -94,6 +97,8 @@ struct Fluid::State {
   NeighbourLists fluid_nb, boundary_nb;
 
   std::vector<float> bx, by, bz, bvol;
+  std::vector<float> bnu;  // each boundary particle's wall viscosity, m^2/s
+  float max_wall_viscosity = 0.0F;
   HashedGrid boundary_grid;
   bool boundary_ready = false;
   std::vector<BoundaryMesh> meshes;
@@ -310,6 +315,7 @@ Status Fluid::add_boundary(const TriangleMesh& mesh, const BoundaryDesc& desc) {
   if (!in(desc.restitution, 0.0F, 1.0F)) return fail("restitution: expected 0 .. 1, found " + to_text(desc.restitution));
   if (!in(desc.friction, 0.0F, 1.0F)) return fail("friction: expected 0 .. 1, found " + to_text(desc.friction));
   if (!in(desc.spacing, 0.25F, 2.0F)) return fail("spacing: expected 0.25 .. 2 rest spacings, found " + to_text(desc.spacing));
+  if (!in(desc.viscosity, 0.0F, 10.0F)) return fail("viscosity: expected 0 .. 10 m^2/s, found " + to_text(desc.viscosity));
   const float spacing = desc.spacing * s_->spacing;
   if (mesh.area() / (static_cast<double>(spacing) * spacing) > 2.0e7) {
     return fail("the mesh's area (" + to_text(mesh.area()) + " m^2) needs over 2e7 boundary particles at this spacing");
@@ -333,8 +339,10 @@ Status Fluid::add_boundary(const TriangleMesh& mesh, const BoundaryDesc& desc) {
       s_->by.push_back(points[i].y);
       s_->bz.push_back(points[i].z);
       s_->bvol.push_back(areas[i] * spacing);
+      s_->bnu.push_back(desc.viscosity);
     }
   }
+  s_->max_wall_viscosity = std::max(s_->max_wall_viscosity, desc.viscosity);
   s_->meshes.push_back({std::move(*grid), desc});
   s_->boundary_ready = false;
   return {};
@@ -436,8 +444,11 @@ float Fluid::State::time_step(float sound_speed) {
   float free = d.max_dt;
   if (vmax > 0.0F) free = std::min(free, d.cfl * spacing / vmax);
   if (sound_speed > 0.0F) free = std::min(free, d.cfl * h / sound_speed);
+  // The explicit viscosity's own limit, dt <= 0.125 l^2 / nu with the smoothing length l = h / 2.
+  const float nu = std::max(d.solver == Solver::WcsphMuller2003 ? d.mueller_viscosity / d.rest_density : d.viscosity, max_wall_viscosity);
+  if (nu > 0.0F) free = std::min(free, 0.125F * 0.25F * h * h / nu);
   free_dt = std::max(free, d.min_dt);
-  return std::max(std::min(free, step_cap), d.min_dt);
+  return std::min(std::max(free, d.min_dt), step_cap);  // the cap (landing on a frame) may go below min_dt
 }
 
 Status Fluid::State::move_and_collide(float dt) {
@@ -559,7 +570,10 @@ Status Fluid::State::run_step(const K& k) {
   //   sum_b V_b (kappa_i + kappa_b) grad W_ib = 2 kappa_i gb_i + hb_i,
   // gb_i = sum_b V_b grad W_ib, hb_i = sum_b V_b (g . (x_b - x_i)) grad W_ib: a fluid at rest against a
   // wall then sees a pressure field with no kink at the wall, and a column stands still at exactly
-  // the hydrostatic pressure. hb_i acts only in the bulk (a lone droplet by a wall has no column above).
+  // the hydrostatic pressure. hb_i acts only in the bulk (a lone droplet by a wall has no column above)
+  // and near rest (below).
+  // Fading from full at rest to none at a gravity wave's speed at the kernel's scale, sqrt(g h).
+  const float calm_speed = std::sqrt(glm::length(g) * h);
   if (has_boundary) {
     each([&](std::size_t, std::size_t b, std::size_t e) {
       for (std::size_t i = b; i < e; ++i) {
@@ -573,10 +587,14 @@ Status Fluid::State::run_step(const K& k) {
         gbx[i] = gs.x;
         gby[i] = gs.y;
         gbz[i] = gs.z;
-        const bool bulk = rho[i] >= kBulk * rho0;
-        hbx[i] = bulk ? hs.x : 0.0F;
-        hby[i] = bulk ? hs.y : 0.0F;
-        hbz[i] = bulk ? hs.z : 0.0F;
+        // In the bulk only, and faded out with speed: the term stands for the hydrostatic part of the
+        // wall's pressure, which is what matters near rest; switched on and off in a fast film along
+        // a floor it pumps energy into it (the dam break's front ran at 3.7 m/s, past the inviscid
+        // limit 2 sqrt(g 2a) = 2.8 m/s).
+        const float wgt = rho[i] >= kBulk * rho0 ? std::max(0.0F, 1.0F - glm::length(vel(i)) / calm_speed) : 0.0F;
+        hbx[i] = wgt * hs.x;
+        hby[i] = wgt * hs.y;
+        hbz[i] = wgt * hs.z;
       }
     });
   } else {
@@ -699,21 +717,24 @@ Status Fluid::State::run_step(const K& k) {
       }
       return s;
     });
-    const auto converged = [&] {
-      const double mean = sum([&](std::size_t b, std::size_t e) {
-        double s = 0.0;
-        for (std::size_t i = b; i < e; ++i) s += std::fabs(R[i]);
-        return s;
-      }) * scale / count;
-      if (mean > tol) return false;
+    const auto mean_residual = [&] {
+      return sum([&](std::size_t b, std::size_t e) {
+               double s = 0.0;
+               for (std::size_t i = b; i < e; ++i) s += std::fabs(R[i]);
+               return s;
+             }) * scale / count;
+    };
+    const auto worst_residual = [&] {
       return max([&](std::size_t b, std::size_t e) {
                double m = 0.0;
                for (std::size_t i = b; i < e; ++i) m = std::max(m, static_cast<double>(std::fabs(R[i])));
                return m;
-             }) * scale <= 10.0 * tol;
+             }) * scale;
     };
+    const double initial = mean_residual();
+    double mean = initial;
     int it = 0;
-    while (it < max_it && (it < min_it || !converged()) && rz > 0.0) {
+    while (it < max_it && (it < min_it || mean > tol || worst_residual() > 10.0 * tol) && rz > 0.0) {
       product(P, Q, true);
       const double pq = sum([&](std::size_t b, std::size_t e) {
         double s = 0.0;
@@ -731,6 +752,18 @@ Status Fluid::State::run_step(const K& k) {
         }
         return s;
       });
+      mean = mean_residual();
+      if (mean > 2.0 * initial && initial > 0.0) {
+        // Diverging: a system with no solution (a closed container filled with fluid that the kernel
+        // sum calls compressed has nowhere to expand to). The last update is taken back.
+        each([&](std::size_t, std::size_t b, std::size_t e) {
+          for (std::size_t i = b; i < e; ++i) {
+            x[i] -= alpha * P[i];
+            R[i] += alpha * Q[i];
+          }
+        });
+        break;
+      }
       const auto beta = static_cast<float>(rz_next / rz);
       rz = rz_next;
       each([&](std::size_t, std::size_t b, std::size_t e) {
@@ -766,23 +799,30 @@ Status Fluid::State::run_step(const K& k) {
     return it;
   };
 
-  // Divergence solve (Bender and Koschier 2015, algorithm 2) with the last step's length.
+  // Divergence solve (Bender and Koschier 2015, algorithm 2) with the last step's length. Bender and
+  // Koschier (and SPlisHSPlasH, and the Jacobi option here) correct only compressing particles; by
+  // conjugate gradients every particle with a full neighbourhood is corrected both ways, expanding too. One-sided, the density solve's correction of
+  // a step (a velocity that moves particles back to rest density) is left in the velocities, the next
+  // step reverses it, and a column at rest rocks up and down every other step (2 mm/s in a 20-layer
+  // column, for ever); two-sided, the divergence solve takes it out and the column settles.
+  const auto neighbourhood = [&](std::size_t i) {
+    return fluid_nb.count(static_cast<std::uint32_t>(i)) + (has_boundary ? boundary_nb.count(static_cast<std::uint32_t>(i)) : 0U);
+  };
   int div_iterations = 0;
   if (dfsph && d.divergence_solve && stats.steps > 0 && n > 0) {
     const float dt = stats.dt;
     double err = 0.0;
     if (d.linear_solver == LinearSolver::ConjugateGradient) {
-      // (G^T G) x = D v / dt where the fluid compresses in a full neighbourhood, from the last step's x.
+      // (G^T G) x = D v / dt in every full neighbourhood, from the last step's x.
       float* x = store.column(c_div_stiffness).data();
       each([&](std::size_t, std::size_t b, std::size_t e) {
         for (std::size_t i = b; i < e; ++i) {
-          const std::uint32_t nb = fluid_nb.count(static_cast<std::uint32_t>(i)) +
-                                   (has_boundary ? boundary_nb.count(static_cast<std::uint32_t>(i)) : 0U);
-          const float rate = nb < 20 ? 0.0F : density_rate(i);  // only full neighbourhoods
-          active[i] = rate > 0.0F ? 1 : 0;
+          const bool full = neighbourhood(i) >= kFullNeighbourhood;
+          const float rate = full ? density_rate(i) : 0.0F;
+          active[i] = full ? 1 : 0;
           kappa[i] = rate / dt;
-          cg_b[i] = std::max(rate, 0.0F) / dt;
-          if (!d.warm_start || rate <= 0.0F) x[i] = 0.0F;
+          cg_b[i] = rate / dt;
+          if (!d.warm_start || !full) x[i] = 0.0F;
         }
       });
       div_iterations = solve(x, kappa.data(), dt * dt, d.max_divergence_error, 1, d.max_iterations);
@@ -791,9 +831,8 @@ Status Fluid::State::run_step(const K& k) {
       err = sum([&](std::size_t b, std::size_t e) {
         double s = 0.0;
         for (std::size_t i = b; i < e; ++i) {
-          const std::uint32_t nb = fluid_nb.count(static_cast<std::uint32_t>(i)) +
-                                   (has_boundary ? boundary_nb.count(static_cast<std::uint32_t>(i)) : 0U);
-          const float rate = nb < 20 ? 0.0F : std::max(density_rate(i), 0.0F);  // only full neighbourhoods
+          // The paper's one-sided form: Jacobi steps with negative stiffness diverge.
+          const float rate = neighbourhood(i) >= kFullNeighbourhood ? std::max(density_rate(i), 0.0F) : 0.0F;
           kappa[i] = rate * factor[i] / dt;
           s += rate;
         }
@@ -811,6 +850,8 @@ Status Fluid::State::run_step(const K& k) {
   const bool mueller = d.solver == Solver::WcsphMuller2003;
   const ViscosityKernel visc_kernel(h);
   const float nu = d.viscosity;
+  const bool wall_viscosity = has_boundary && max_wall_viscosity > 0.0F;
+  const float* BNU = bnu.data();
   const float h2 = h * h;
   const glm::vec3 pc = push_centre;
   const float pr = push_radius, ps = push_strength;
@@ -833,6 +874,15 @@ Status Fluid::State::run_step(const K& k) {
           f += ((mass / rho[j]) * glm::dot(vi - vel(j), x) / (glm::dot(x, x) + 0.01F * h2)) * k.grad(x);
         }
         a += 10.0F * nu * f;
+      }
+      if (wall_viscosity) {
+        // The walls no-slip: the same form against boundary particles at rest, with each wall's nu.
+        glm::vec3 f(0.0F);
+        for (const std::uint32_t j : boundary_nb.of(static_cast<std::uint32_t>(i))) {
+          const glm::vec3 x = rib(i, j);
+          f += (BNU[j] * BV[j] * glm::dot(vi, x) / (glm::dot(x, x) + 0.01F * h2)) * k.grad(x);
+        }
+        a += 10.0F * f;
       }
       if (ps != 0.0F) {
         const glm::vec3 off = glm::vec3(px[i], py[i], pz[i]) - pc;

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "kinema/core/random.h"
 
@@ -55,6 +57,91 @@ TEST(ObjReader, NamesTheFileAndLineOfABadStatement) {
   EXPECT_EQ(far.validate().error().message.rfind("vertex 0: a coordinate beyond 1e9 m", 0), 0U);
   EXPECT_FALSE(TriangleGrid::build(far));
   EXPECT_FALSE(SurfaceSampler::build(far));
+}
+
+// A unit cube as an OBJ (quads) and as the same mesh in PLY, ascii and binary in both byte orders
+// (written here field by field as the PLY specification lays them out).
+constexpr const char* kCubeObj =
+    "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+    "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 3 4 8 7\nf 2 3 7 6\nf 1 5 8 4\n";
+constexpr float kCubeVertices[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+constexpr int kCubeFaces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {2, 3, 7, 6}, {1, 2, 6, 5}, {0, 4, 7, 3}};
+
+std::string cube_ply(const std::string& format) {
+  // A double-precision x, an extra property and an extra element the reader must skip by size.
+  std::string out = "ply\nformat " + format + " 1.0\ncomment unit cube\nelement vertex 8\nproperty double x\nproperty float y\n"
+                    "property float z\nproperty uchar red\nelement face 6\nproperty list uchar int vertex_indices\n"
+                    "element edge 1\nproperty int vertex1\nproperty int vertex2\nend_header\n";
+  const bool big = format == "binary_big_endian";
+  const auto put = [&](const void* p, std::size_t n) {
+    std::string b(static_cast<const char*>(p), n);
+    if (big) std::reverse(b.begin(), b.end());
+    out += b;
+  };
+  for (const auto& v : kCubeVertices) {
+    if (format == "ascii") {
+      out += std::to_string(v[0]) + " " + std::to_string(v[1]) + " " + std::to_string(v[2]) + " 255\n";
+      continue;
+    }
+    const double x = v[0];
+    put(&x, 8);
+    put(&v[1], 4);
+    put(&v[2], 4);
+    out.push_back(static_cast<char>(255));
+  }
+  for (const auto& f : kCubeFaces) {
+    if (format == "ascii") {
+      out += "4 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) + " " + std::to_string(f[3]) + "\n";
+      continue;
+    }
+    out.push_back(4);
+    for (const int i : f) put(&i, 4);
+  }
+  if (format == "ascii") {
+    out += "0 1\n";
+  } else {
+    const int e[2] = {0, 1};
+    put(&e[0], 4);
+    put(&e[1], 4);
+  }
+  return out;
+}
+
+TEST(PlyReader, ReadsTheSameCubeAsObjInAsciiAndBothByteOrders) {
+  const auto obj = obj_from_text(kCubeObj, "cube.obj");
+  ASSERT_TRUE(obj.has_value()) << obj.error().message;
+  for (const std::string format : {"ascii", "binary_little_endian", "binary_big_endian"}) {
+    const auto ply = ply_from_bytes(cube_ply(format), "cube.ply");
+    ASSERT_TRUE(ply.has_value()) << format << ": " << ply.error().message;
+    ASSERT_EQ(ply->positions.size(), obj->positions.size()) << format;
+    ASSERT_EQ(ply->triangles.size(), 12U) << format;
+    for (std::size_t i = 0; i < ply->positions.size(); ++i) EXPECT_EQ(ply->positions[i], obj->positions[i]) << format;
+    EXPECT_EQ(ply->triangles, obj->triangles) << format;
+    EXPECT_DOUBLE_EQ(ply->area(), 6.0) << format;
+  }
+}
+
+TEST(PlyReader, NamesTheFileAndPlaceOfWhatIsWrong) {
+  const auto message = [](const std::string& text) {
+    const auto r = ply_from_bytes(text, "bad.ply");
+    return r ? std::string("(read)") : r.error().message;
+  };
+  EXPECT_EQ(message("solid cube\n"), "bad.ply: not a PLY file (it does not start with \"ply\")");
+  EXPECT_EQ(message("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n0\n"),
+            "bad.ply: the vertex element has no x, y and z");
+  EXPECT_EQ(message("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                    "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n"),
+            "bad.ply: face 0: vertex index 3 is not below 3");
+  EXPECT_EQ(message("ply\nformat binary_little_endian 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
+                    "property float z\nend_header\n\x01\x02"),
+            "bad.ply: vertex 0: the file ends inside it (or a value is not a number)");
+  EXPECT_EQ(message("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
+                    "end_header\nnan 0 0\n"),
+            "bad.ply: vertex 0: a coordinate that is not finite or beyond 1e9 m");
+  EXPECT_EQ(message("ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\nend_header\n"), "bad.ply:4: unknown property type \"quad\"");
+  EXPECT_EQ(message("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"), "bad.ply: the header has no end_header");
+  EXPECT_FALSE(read_ply_file("/nonexistent/cube.ply").has_value());
+  EXPECT_FALSE(read_mesh_file("cube.stl").has_value());
 }
 
 TEST(SegmentTriangle, CrossesInsideAndMissesOutsideFromEitherSide) {

@@ -1,20 +1,24 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: Kinema contributors
-// libFuzzer over the particle readers: the first byte picks the reader (a particle scene in JSON, a
-// Wavefront OBJ mesh), the rest is the file. A scene that reads cleanly is also created and stepped
-// (when it is small enough to step quickly), and a mesh is gridded and queried, so that input that
-// reads cleanly cannot crash the simulation either.
+// libFuzzer over the particle and fluid readers: the first byte picks the reader (0 a particle scene
+// in JSON, 1 a Wavefront OBJ mesh, 2 a PLY mesh, 3 a fluid scene), the rest is the file. A particle
+// scene that reads cleanly is also created and stepped (when it is small enough to step quickly), and
+// a mesh is gridded and queried, so that input that reads cleanly cannot crash the simulation either.
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
 
 #include "kinema/core/triangle_mesh.h"
 #include "kinema/particles/scene_json.h"
+#include "kinema/sph/scene.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
   const std::string_view text(reinterpret_cast<const char*>(data + 1), size - 1);
-  if (data[0] % 2 == 0) {
+  const int reader = data[0] % 4;
+  if (reader == 3) {
+    (void)kinema::sph::fluid_scene_from_json_text(text);
+  } else if (reader == 0) {
     auto scene = kinema::particles::scene_from_json_text(text);
     if (!scene) return 0;
     auto& d = scene->system;
@@ -30,7 +34,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (!system->step(scene->dt)) break;
     }
   } else {
-    auto mesh = kinema::obj_from_text(text, "fuzz.obj");
+    auto mesh = reader == 1 ? kinema::obj_from_text(text, "fuzz.obj") : kinema::ply_from_bytes(text, "fuzz.ply");
     if (!mesh) return 0;
     (void)mesh->area();
     auto grid = kinema::TriangleGrid::build(*mesh);

@@ -50,7 +50,8 @@ TEST(Fluid, StartsAtRestDensityAgainstTheWalls) {
     d.gravity = glm::vec3(0.0F);
     Fluid f = tank_with_column(d, {0.2F, 0.2F, 0.2F}, {0.2F, 0.2F, 0.2F});
     ASSERT_EQ(f.size(), 1000U);
-    ASSERT_TRUE(f.step().has_value());
+    const Status ok = f.step();
+    ASSERT_TRUE(ok.has_value()) << ok.error().message;
     float lo = 1e9F, hi = 0.0F;
     for (const float rho : f.density()) {
       lo = std::min(lo, rho);
@@ -66,7 +67,7 @@ TEST(Fluid, StartsAtRestDensityAgainstTheWalls) {
 TEST(Fluid, AShallowColumnHoldsTheHydrostaticPressure) {
   // 12 layers in a tank 10 particles square, DFSPH: after 0.5 s the pressure averaged over the bottom
   // layer is rho0 g (H - r) (its particles' depth), within 5%, and the column has not compressed
-  // (its top layer where it started, within a quarter of a spacing). With a single Akinci layer and
+  // (its centre of mass where it started, at H / 2, within 1% of H). With a single Akinci layer and
   // p_b = p_i alone at the walls the bottom pressure came out 1.5 rho0 g H.
   FluidDesc d;
   d.particle_radius = 0.005F;
@@ -75,11 +76,11 @@ TEST(Fluid, AShallowColumnHoldsTheHydrostaticPressure) {
   Fluid f = tank_with_column(d, {width, 2.0F * height, width}, {width, height, width});
   ASSERT_TRUE(f.advance(0.5).has_value());
   const auto& st = f.store();
-  double bottom = 0.0, top = 0.0;
+  double bottom = 0.0, centre = 0.0;
   int count = 0;
   for (std::size_t i = 0; i < st.size(); ++i) {
     const float y = st.column(Column::PositionY)[i];
-    top = std::max<double>(top, y);
+    centre += y / static_cast<double>(st.size());
     if (y < s) {
       bottom += f.pressure()[i];
       ++count;
@@ -88,7 +89,7 @@ TEST(Fluid, AShallowColumnHoldsTheHydrostaticPressure) {
   ASSERT_GT(count, 80);
   const double expected = 1000.0 * 9.81 * (height - d.particle_radius);
   EXPECT_NEAR(bottom / count / expected, 1.0, 0.05);
-  EXPECT_NEAR(top, height - d.particle_radius, 0.25 * s);
+  EXPECT_NEAR(centre, 0.5 * height, 0.01 * height);
 }
 
 TEST(Fluid, EverySolverKeepsACollapsingColumnInItsTank) {

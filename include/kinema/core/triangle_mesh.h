@@ -2,7 +2,7 @@
 // SPDX-FileCopyrightText: Kinema contributors
 #pragma once
 // Triangle meshes for colliders, emitters and obstacles: an indexed list of triangles in float
-// precision (the particles' precision), read from Wavefront OBJ, and a uniform grid over the
+// precision (the particles' precision), read from Wavefront OBJ or PLY, and a uniform grid over the
 // triangles that answers "the first triangle this segment crosses" for swept collision tests.
 #include <array>
 #include <cstdint>
@@ -39,6 +39,13 @@ struct TriangleMesh {
 Result<TriangleMesh> obj_from_text(std::string_view text, const std::string& name = "obj");
 /// Reads an OBJ file; errors name the file and line.
 Result<TriangleMesh> read_obj_file(const std::string& path);
+/// Reads PLY (ascii or binary): the vertex element's x, y, z and the face element's vertex_indices
+/// (polygons split into a fan); other elements and properties skipped. Errors name `name:line` in
+/// the header and the element and its index in the body.
+Result<TriangleMesh> ply_from_bytes(std::string_view bytes, const std::string& name = "ply");
+Result<TriangleMesh> read_ply_file(const std::string& path);
+/// An .obj or .ply file, by its extension.
+Result<TriangleMesh> read_mesh_file(const std::string& path);
 
 /// Uniform random points on a mesh's surface, by area (for emitters). Built once from a mesh.
 class SurfaceSampler {

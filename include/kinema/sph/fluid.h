@@ -44,10 +44,11 @@ class TaskSystem;
 namespace kinema::sph {
 
 enum class Solver : std::uint8_t { WcsphMuller2003, WcsphBecker2007, DfsphBender2015 };
-/// How DFSPH solves its two pressure systems: the Jacobi iteration of Bender and Koschier's paper (and
-/// SPlisHSPlasH; the default), or conjugate gradients preconditioned by the same factor, with an
-/// active set for the free surface (information crosses the fluid in fewer iterations; see docs/sph.md).
-enum class LinearSolver : std::uint8_t { Jacobi, ConjugateGradient };
+/// How DFSPH solves its two pressure systems: conjugate gradients preconditioned by the DFSPH factor,
+/// with an active set for the free surface and a two-sided divergence solve (the default: a column
+/// comes to rest), or the Jacobi iteration of Bender and Koschier's paper and SPlisHSPlasH (one-sided;
+/// a column at rest rocks every other step). See docs/sph.md.
+enum class LinearSolver : std::uint8_t { ConjugateGradient, Jacobi };
 /// "jacobi", "cg".
 [[nodiscard]] std::string_view to_string(LinearSolver s) noexcept;
 [[nodiscard]] bool linear_solver_from_string(std::string_view name, LinearSolver& s) noexcept;
@@ -85,7 +86,7 @@ struct FluidDesc {
   int min_iterations = 2;
   int max_iterations = 100;
   bool divergence_solve = true;
-  LinearSolver linear_solver = LinearSolver::Jacobi;
+  LinearSolver linear_solver = LinearSolver::ConjugateGradient;
   /// DFSPH: start each solve from the last step's stiffnesses (half of them, where compressing, for
   /// Jacobi as SPlisHSPlasH does; all of them for conjugate gradients); without it a tall column's
   /// pressure is rebuilt from zero every step.
@@ -116,6 +117,9 @@ struct BoundaryDesc {
   float friction = 0.0F;
   /// The spacing of the boundary particles over the mesh in rest spacings (2r), 0.25 .. 2.
   float spacing = 1.0F;
+  /// Kinematic viscosity between the fluid and this wall, m^2/s (no-slip, Monaghan's form against
+  /// boundary particles at rest); 0: the wall is free-slip.
+  float viscosity = 0.0F;
 };
 
 /// What a step did, for the summary and the studio.
