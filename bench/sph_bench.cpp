@@ -17,6 +17,7 @@
 #include <nanoflann.hpp>
 
 #include "kinema/core/task.h"
+#include "kinema/sph/fluid.h"
 #include "kinema/sph/neighbours.h"
 
 using namespace kinema;
@@ -194,5 +195,62 @@ BENCHMARK_CAPTURE(Structure, kdtree_sorted, NeighbourStructure::KdTree, true)->A
 BENCHMARK_CAPTURE(Structure, octree_sorted, NeighbourStructure::Octree, true)->Apply(sizes);
 BENCHMARK(NanoflannDirect)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.5);
 BENCHMARK(CountingSortGrid)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.5);
+
+// A solver step in a dam break: a column (square section, twice as high as wide) collapsing in a
+// tank, the first 20 steps (the column at rest, its pressure building) run before timing; each
+// iteration is one time step of the CFL condition. Reports particle-steps per second, the simulated
+// seconds per wall second, the mean density error and iterations per step. Args: particles
+// (approximately), threads, solver (0 DFSPH by conjugate gradients, 1 DFSPH by Jacobi as
+// SPlisHSPlasH, 2 WCSPH Becker 2007).
+void SolverStep(benchmark::State& state) {
+  const auto wanted = static_cast<double>(state.range(0));
+  FluidDesc d;
+  d.particle_radius = 0.005F;
+  d.threads = static_cast<int>(state.range(1));
+  d.capacity = static_cast<std::uint32_t>(wanted * 1.2 + 1000);
+  if (state.range(2) == 1) d.linear_solver = LinearSolver::Jacobi;
+  if (state.range(2) == 2) d.solver = Solver::WcsphBecker2007;
+  const float s = 2.0F * d.particle_radius;
+  const int side = static_cast<int>(std::lround(std::cbrt(wanted / 2.0)));  // side x 2 side x side
+  const float a = static_cast<float>(side) * s;
+  auto fluid = Fluid::create(d);
+  BoundaryDesc tank;
+  tank.container = true;
+  if (!fluid || !fluid->add_boundary(box_mesh(glm::vec3(0.0F), glm::vec3(4.0F * a, 2.5F * a, a)), tank) ||
+      !fluid->add_block(glm::vec3(0.0F), glm::vec3(a, 2.0F * a, a))) {
+    state.SkipWithError("could not build the scene");
+    return;
+  }
+  for (int k = 0; k < 20; ++k) {
+    if (!fluid->step()) {
+      state.SkipWithError("the warm-up blew up");
+      return;
+    }
+  }
+  const double t0 = fluid->stats().time;
+  double error = 0.0, iterations = 0.0;
+  std::int64_t steps = 0;
+  for (auto _ : state) {
+    if (!fluid->step()) {
+      state.SkipWithError("the run blew up");
+      return;
+    }
+    error += fluid->stats().density_error;
+    iterations += fluid->stats().pressure_iterations + fluid->stats().divergence_iterations;
+    ++steps;
+  }
+  const double n = fluid->size();
+  state.counters["particles"] = n;
+  state.counters["particle_steps_per_s"] = benchmark::Counter(n * static_cast<double>(steps), benchmark::Counter::kIsRate);
+  state.counters["simulated_s_per_s"] = benchmark::Counter(fluid->stats().time - t0, benchmark::Counter::kIsRate);
+  state.counters["density_error"] = error / static_cast<double>(std::max<std::int64_t>(steps, 1));
+  state.counters["iterations"] = iterations / static_cast<double>(std::max<std::int64_t>(steps, 1));
+}
+BENCHMARK(SolverStep)
+    ->ArgsProduct({{59000, 100000}, {1, 2}, {0, 1, 2}})
+    ->Args({1000000, 2, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
 
 BENCHMARK_MAIN();

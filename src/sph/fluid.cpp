@@ -105,6 +105,8 @@ struct Fluid::State {
 
   std::vector<float> ax, ay, az, factor, kappa, tx, ty, tz, gbx, gby, gbz, hbx, hby, hbz, cg_b, cg_r, cg_p, cg_q;
   std::vector<std::uint8_t> active;
+  std::vector<std::size_t> pair_start;  // DFSPH: where each particle's pairs begin in pair_grad
+  std::vector<glm::vec3> pair_grad;     // and each pair's kernel gradient, grad W_ij
   std::vector<double> partial;  // per chunk
   StepStats stats;
   glm::vec3 push_centre{0.0F};
@@ -601,6 +603,25 @@ Status Fluid::State::run_step(const K& k) {
     for (auto* v : {&gbx, &gby, &gbz, &hbx, &hby, &hbz}) std::fill(v->begin(), v->end(), 0.0F);
   }
   const auto gb = [&](std::size_t i) { return glm::vec3(gbx[i], gby[i], gbz[i]); };
+  // DFSPH reads every pair's kernel gradient in each of its few dozen passes: computed once per step.
+  if (dfsph) {
+    pair_start.resize(n + 1);
+    std::size_t total = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      pair_start[i] = total;
+      total += fluid_nb.count(static_cast<std::uint32_t>(i));
+    }
+    pair_start[n] = total;
+    pair_grad.resize(total);
+    each([&](std::size_t, std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i) {
+        const auto nb = fluid_nb.of(static_cast<std::uint32_t>(i));
+        glm::vec3* out = pair_grad.data() + pair_start[i];
+        for (std::size_t q = 0; q < nb.size(); ++q) out[q] = k.grad(rij(i, nb[q]));
+      }
+    });
+  }
+  const auto grads = [&](std::size_t i) { return pair_grad.data() + pair_start[i]; };
   if (dfsph) {
     // Bender and Koschier 2015, eq. 11, with the mirrored walls: factor_i is the inverse diagonal of
     // the pressure system below, 1 / (|g_i + 2 gb_i|^2 + sum_j |V grad W_ij|^2) with g_i = sum_j V grad W_ij.
@@ -608,8 +629,9 @@ Status Fluid::State::run_step(const K& k) {
       for (std::size_t i = b; i < e; ++i) {
         glm::vec3 gf(0.0F);
         float s = 0.0F;
-        for (const std::uint32_t j : fluid_nb.of(static_cast<std::uint32_t>(i))) {
-          const glm::vec3 gj = V * k.grad(rij(i, j));
+        const glm::vec3* gr = grads(i);
+        for (std::size_t q = 0, c = fluid_nb.count(static_cast<std::uint32_t>(i)); q < c; ++q) {
+          const glm::vec3 gj = V * gr[q];
           gf += gj;
           s += glm::dot(gj, gj);
         }
@@ -628,7 +650,9 @@ Status Fluid::State::run_step(const K& k) {
   const auto density_rate = [&](std::size_t i) {
     const glm::vec3 vi = vel(i);
     float s = 0.0F;
-    for (const std::uint32_t j : fluid_nb.of(static_cast<std::uint32_t>(i))) s += glm::dot(vi - vel(j), k.grad(rij(i, j)));
+    const auto nb = fluid_nb.of(static_cast<std::uint32_t>(i));
+    const glm::vec3* gr = grads(i);
+    for (std::size_t q = 0; q < nb.size(); ++q) s += glm::dot(vi - vel(nb[q]), gr[q]);
     return s * V + 2.0F * glm::dot(vi, gb(i));
   };
   // New velocities staged in tx, ty, tz by a pass that reads its neighbours' velocities, adopted
@@ -649,7 +673,9 @@ Status Fluid::State::run_step(const K& k) {
       for (std::size_t i = b; i < e; ++i) {
         const float xi = x[i];
         glm::vec3 u(0.0F);
-        for (const std::uint32_t j : fluid_nb.of(static_cast<std::uint32_t>(i))) u += (xi + x[j]) * k.grad(rij(i, j));
+        const auto nb = fluid_nb.of(static_cast<std::uint32_t>(i));
+        const glm::vec3* gr = grads(i);
+        for (std::size_t q = 0; q < nb.size(); ++q) u += (xi + x[nb[q]]) * gr[q];
         u = u * V + (2.0F * xi) * gb(i);
         tx[i] = u.x;
         ty[i] = u.y;
@@ -690,8 +716,11 @@ Status Fluid::State::run_step(const K& k) {
         }
         const glm::vec3 ui(tx[i], ty[i], tz[i]);
         float s = 0.0F;
-        for (const std::uint32_t j : fluid_nb.of(static_cast<std::uint32_t>(i))) {
-          s += glm::dot(ui - glm::vec3(tx[j], ty[j], tz[j]), k.grad(rij(i, j)));
+        const auto nb = fluid_nb.of(static_cast<std::uint32_t>(i));
+        const glm::vec3* gr = grads(i);
+        for (std::size_t q = 0; q < nb.size(); ++q) {
+          const std::uint32_t j = nb[q];
+          s += glm::dot(ui - glm::vec3(tx[j], ty[j], tz[j]), gr[q]);
         }
         out[i] = s * V + 2.0F * glm::dot(ui, gb(i));
       }
