@@ -14,6 +14,7 @@
 
 #include "kinema/core/triangle_mesh.h"
 #include "kinema/core/file.h"
+#include "kinema/core/format.h"
 
 namespace kinema {
 namespace {
@@ -192,15 +193,15 @@ Result<TriangleMesh> ply_from_bytes(std::string_view bytes, const std::string& n
         const Property& prop = e.properties[k];
         if (prop.list) {
           double count = 0.0;
-          if (!body.read(prop.count_type, count) || count < 0.0 || count > 1.0e6) return fail(body.where(e.name, i) + ": a bad list count");
+          if (!body.read(prop.count_type, count) || !(count >= 0.0 && count <= 1.0e6)) return fail(body.where(e.name, i) + ": a bad list count");
           face.clear();
           for (std::size_t c = 0; c < static_cast<std::size_t>(count); ++c) {
             double v = 0.0;
             if (!body.read(prop.type, v)) return fail(body.where(e.name, i) + ": the file ends inside it");
             if (faces && (prop.name == "vertex_indices" || prop.name == "vertex_index")) {
               if (!(v >= 0.0) || v >= static_cast<double>(mesh.positions.size())) {
-                return fail(body.where(e.name, i) + ": vertex index " + std::to_string(static_cast<long long>(v)) + " is not below " +
-                            std::to_string(mesh.positions.size()));
+                // (the value as read: an ascii file may hold any number there, 3.7e132 or nan)
+                return fail(body.where(e.name, i) + ": vertex index " + to_text(v) + " is not below " + std::to_string(mesh.positions.size()));
               }
               face.push_back(static_cast<std::uint32_t>(v));
             }

@@ -132,6 +132,13 @@ TEST(PlyReader, NamesTheFileAndPlaceOfWhatIsWrong) {
   EXPECT_EQ(message("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
                     "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n"),
             "bad.ply: face 0: vertex index 3 is not below 3");
+  // Found by the fuzzer: an index or a list count no integer type holds.
+  EXPECT_EQ(message("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                    "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3.7e132\n"),
+            "bad.ply: face 0: vertex index 3.7e+132 is not below 3");
+  EXPECT_EQ(message("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                    "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\nnan 0 1 2\n"),
+            "bad.ply: face 0: a bad list count");
   EXPECT_EQ(message("ply\nformat binary_little_endian 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
                     "property float z\nend_header\n\x01\x02"),
             "bad.ply: vertex 0: the file ends inside it (or a value is not a number)");
