@@ -25,6 +25,7 @@ export default defineConfig({
         animation: resolve(import.meta.dirname, 'animation.html'),
         particles: resolve(import.meta.dirname, 'particles.html'),
         integrators: resolve(import.meta.dirname, 'integrators.html'),
+        fluid: resolve(import.meta.dirname, 'fluid.html'),
         bench: resolve(import.meta.dirname, 'bench.html'),
       },
     },

@@ -17,6 +17,7 @@
 
 #include "kinema/core/format.h"
 #include "kinema/core/task.h"
+#include "sph/pair_sums.h"
 #include "sph/search_common.h"
 
 namespace kinema::sph {
@@ -105,14 +106,17 @@ struct Fluid::State {
 
   std::vector<float> ax, ay, az, factor, kappa, tx, ty, tz, gbx, gby, gbz, hbx, hby, hbz, cg_b, cg_r, cg_p, cg_q;
   std::vector<std::uint8_t> active;
-  std::vector<std::size_t> pair_start;  // DFSPH: where each particle's pairs begin in pair_grad
-  std::vector<glm::vec3> pair_grad;     // and each pair's kernel gradient, grad W_ij
+  std::vector<std::size_t> pair_start;  // DFSPH: where each particle's pairs begin in pgx, pgy, pgz
+  std::vector<float> pgx, pgy, pgz;     // and each pair's kernel gradient, grad W_ij, by component
   std::vector<double> partial;  // per chunk
   StepStats stats;
   glm::vec3 push_centre{0.0F};
   float push_radius = 0.0F, push_strength = 0.0F;
+  glm::vec3 push_velocity{0.0F};  // the velocity the pushed particles are dragged towards, m/s
+  float push_rate = 0.0F;         // and how fast, 1/s
   float step_cap = std::numeric_limits<float>::infinity();  // advance()'s bound on the next step, s
   float free_dt = 0.0F;  // the last step's CFL length before step_cap, s (advance()'s estimate)
+  double step_left = std::numeric_limits<double>::infinity();  // advance()'s time left to its end, s
 
   TaskSystem* pool() const { return tasks.get(); }
   [[nodiscard]] PointSet points() const {
@@ -450,7 +454,19 @@ float Fluid::State::time_step(float sound_speed) {
   const float nu = std::max(d.solver == Solver::WcsphMuller2003 ? d.mueller_viscosity / d.rest_density : d.viscosity, max_wall_viscosity);
   if (nu > 0.0F) free = std::min(free, 0.125F * 0.25F * h * h / nu);
   free_dt = std::max(free, d.min_dt);
-  return std::min(std::max(free, d.min_dt), step_cap);  // the cap (landing on a frame) may go below min_dt
+  float dt = std::min(std::max(free, d.min_dt), step_cap);
+  // Landing on advance()'s end: never a sliver. A step much shorter than the CFL length is a hazard
+  // for DFSPH, whose density solve corrects the whole density error within the step (a velocity of
+  // error x h / dt: a 3 us step at a frame's end set a dam break's particles moving at 150 m/s).
+  if (std::isfinite(step_left)) {
+    const auto left = static_cast<float>(step_left);
+    if (dt >= left) {
+      dt = left;
+    } else if (left - dt < 0.5F * dt) {
+      dt = 0.5F * left;  // two steps of half what is left
+    }
+  }
+  return dt;
 }
 
 Status Fluid::State::move_and_collide(float dt) {
@@ -612,16 +628,33 @@ Status Fluid::State::run_step(const K& k) {
       total += fluid_nb.count(static_cast<std::uint32_t>(i));
     }
     pair_start[n] = total;
-    pair_grad.resize(total);
+    for (auto* v : {&pgx, &pgy, &pgz}) v->resize(total);
     each([&](std::size_t, std::size_t b, std::size_t e) {
       for (std::size_t i = b; i < e; ++i) {
         const auto nb = fluid_nb.of(static_cast<std::uint32_t>(i));
-        glm::vec3* out = pair_grad.data() + pair_start[i];
-        for (std::size_t q = 0; q < nb.size(); ++q) out[q] = k.grad(rij(i, nb[q]));
+        const std::size_t at = pair_start[i];
+        for (std::size_t q = 0; q < nb.size(); ++q) {
+          const glm::vec3 gw = k.grad(rij(i, nb[q]));
+          pgx[at + q] = gw.x;
+          pgy[at + q] = gw.y;
+          pgz[at + q] = gw.z;
+        }
       }
     });
   }
-  const auto grads = [&](std::size_t i) { return pair_grad.data() + pair_start[i]; };
+  // sum_q (u_i - u_j) . grad W_ij and sum_q (x_i + x_j) grad W_ij over particle i's pairs.
+  const auto pair_difference_dot = [&](std::size_t i, const float* ux, const float* uy, const float* uz) {
+    const std::size_t at = pair_start[i];
+    return detail::gather_difference_dot(fluid_nb.of(static_cast<std::uint32_t>(i)).data(), pgx.data() + at, pgy.data() + at,
+                                         pgz.data() + at, fluid_nb.count(static_cast<std::uint32_t>(i)), ux, uy, uz, ux[i], uy[i], uz[i]);
+  };
+  const auto pair_sum_scale = [&](std::size_t i, const float* x) {
+    const std::size_t at = pair_start[i];
+    glm::vec3 out;
+    detail::gather_sum_scale(fluid_nb.of(static_cast<std::uint32_t>(i)).data(), pgx.data() + at, pgy.data() + at, pgz.data() + at,
+                             fluid_nb.count(static_cast<std::uint32_t>(i)), x, x[i], out.x, out.y, out.z);
+    return out;
+  };
   if (dfsph) {
     // Bender and Koschier 2015, eq. 11, with the mirrored walls: factor_i is the inverse diagonal of
     // the pressure system below, 1 / (|g_i + 2 gb_i|^2 + sum_j |V grad W_ij|^2) with g_i = sum_j V grad W_ij.
@@ -629,9 +662,8 @@ Status Fluid::State::run_step(const K& k) {
       for (std::size_t i = b; i < e; ++i) {
         glm::vec3 gf(0.0F);
         float s = 0.0F;
-        const glm::vec3* gr = grads(i);
-        for (std::size_t q = 0, c = fluid_nb.count(static_cast<std::uint32_t>(i)); q < c; ++q) {
-          const glm::vec3 gj = V * gr[q];
+        for (std::size_t q = pair_start[i]; q < pair_start[i + 1]; ++q) {
+          const glm::vec3 gj = V * glm::vec3(pgx[q], pgy[q], pgz[q]);
           gf += gj;
           s += glm::dot(gj, gj);
         }
@@ -648,12 +680,7 @@ Status Fluid::State::run_step(const K& k) {
   // as Adami et al. mirror them), 2 v_i . gb_i. With the walls' pressure above this is the transpose
   // of the pressure gradient, so the system both DFSPH solves is symmetric.
   const auto density_rate = [&](std::size_t i) {
-    const glm::vec3 vi = vel(i);
-    float s = 0.0F;
-    const auto nb = fluid_nb.of(static_cast<std::uint32_t>(i));
-    const glm::vec3* gr = grads(i);
-    for (std::size_t q = 0; q < nb.size(); ++q) s += glm::dot(vi - vel(nb[q]), gr[q]);
-    return s * V + 2.0F * glm::dot(vi, gb(i));
+    return pair_difference_dot(i, vx, vy, vz) * V + 2.0F * glm::dot(vel(i), gb(i));
   };
   // New velocities staged in tx, ty, tz by a pass that reads its neighbours' velocities, adopted
   // only after every particle has read the old ones (Jacobi).
@@ -672,11 +699,7 @@ Status Fluid::State::run_step(const K& k) {
     each([&](std::size_t, std::size_t b, std::size_t e) {
       for (std::size_t i = b; i < e; ++i) {
         const float xi = x[i];
-        glm::vec3 u(0.0F);
-        const auto nb = fluid_nb.of(static_cast<std::uint32_t>(i));
-        const glm::vec3* gr = grads(i);
-        for (std::size_t q = 0; q < nb.size(); ++q) u += (xi + x[nb[q]]) * gr[q];
-        u = u * V + (2.0F * xi) * gb(i);
+        const glm::vec3 u = pair_sum_scale(i, x) * V + (2.0F * xi) * gb(i);
         tx[i] = u.x;
         ty[i] = u.y;
         tz[i] = u.z;
@@ -715,14 +738,7 @@ Status Fluid::State::run_step(const K& k) {
           continue;
         }
         const glm::vec3 ui(tx[i], ty[i], tz[i]);
-        float s = 0.0F;
-        const auto nb = fluid_nb.of(static_cast<std::uint32_t>(i));
-        const glm::vec3* gr = grads(i);
-        for (std::size_t q = 0; q < nb.size(); ++q) {
-          const std::uint32_t j = nb[q];
-          s += glm::dot(ui - glm::vec3(tx[j], ty[j], tz[j]), gr[q]);
-        }
-        out[i] = s * V + 2.0F * glm::dot(ui, gb(i));
+        out[i] = pair_difference_dot(i, tx.data(), ty.data(), tz.data()) * V + 2.0F * glm::dot(ui, gb(i));
       }
     });
   };
@@ -884,6 +900,9 @@ Status Fluid::State::run_step(const K& k) {
   const float h2 = h * h;
   const glm::vec3 pc = push_centre;
   const float pr = push_radius, ps = push_strength;
+  // The drag's relaxation, explicit: at most 1 / max_dt (it cannot overshoot the target velocity).
+  const float prate = std::min(push_rate, 1.0F / d.max_dt);
+  const glm::vec3 pv = push_velocity;
   each([&](std::size_t, std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) {
       glm::vec3 a = g - (mueller ? 0.5F : 1.0F) * glm::vec3(hbx[i], hby[i], hbz[i]);
@@ -913,10 +932,17 @@ Status Fluid::State::run_step(const K& k) {
         }
         a += 10.0F * f;
       }
-      if (ps != 0.0F) {
+      if (ps != 0.0F || prate > 0.0F) {
+        // The push: away from the centre (a curl-free field, which the pressure cancels inside
+        // incompressible fluid: it parts the water near its surface), and the drag towards the
+        // pointer's velocity (which moves the water along, at depth too). Both fade to 0 at the radius.
         const glm::vec3 off = glm::vec3(px[i], py[i], pz[i]) - pc;
         const float dist = glm::length(off);
-        if (dist < pr && dist > 1.0e-6F) a += (ps * (1.0F - dist / pr) / dist) * off;
+        if (dist < pr) {
+          const float fade = 1.0F - dist / pr;
+          if (dist > 1.0e-6F) a += (ps * fade / dist) * off;
+          a += (prate * fade) * (pv - vi);
+        }
       }
       ax[i] = a.x;
       ay[i] = a.y;
@@ -1108,17 +1134,23 @@ Status Fluid::advance(double seconds) {
     const double n = std::ceil(left / guess - 1.0e-6);
     const auto even = static_cast<float>(std::max(left / std::max(n, 1.0), static_cast<double>(s_->d.min_dt)));
     s_->step_cap = std::min(std::min(even, max_dt), static_cast<float>(left) + 1.0e-7F);
+    s_->step_left = left;
     const Status ok = step();
     s_->step_cap = std::numeric_limits<float>::infinity();
+    s_->step_left = std::numeric_limits<double>::infinity();
     if (!ok) return ok;
   }
   return {};
 }
 
-void Fluid::set_push(const glm::vec3& centre, float radius, float strength) noexcept {
-  s_->push_centre = centre;
-  s_->push_radius = std::isfinite(radius) ? std::max(radius, 0.0F) : 0.0F;
+void Fluid::set_push(const glm::vec3& centre, float radius, float strength, const glm::vec3& velocity, float rate) noexcept {
+  const bool finite = std::isfinite(centre.x) && std::isfinite(centre.y) && std::isfinite(centre.z);
+  s_->push_centre = finite ? centre : glm::vec3(0.0F);
+  s_->push_radius = finite && std::isfinite(radius) ? std::max(radius, 0.0F) : 0.0F;
   s_->push_strength = std::isfinite(strength) ? strength : 0.0F;
+  const bool moving = std::isfinite(velocity.x) && std::isfinite(velocity.y) && std::isfinite(velocity.z) && std::isfinite(rate);
+  s_->push_velocity = moving ? velocity : glm::vec3(0.0F);
+  s_->push_rate = moving ? std::max(rate, 0.0F) : 0.0F;
 }
 
 std::uint32_t Fluid::size() const noexcept { return static_cast<std::uint32_t>(s_->store.size()); }

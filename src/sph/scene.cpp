@@ -266,10 +266,20 @@ Status FluidRun::feed(double from_time, double until) {
 }
 
 Status FluidRun::frame() {
-  const double start = static_cast<double>(frames_) / scene_.fps, until = static_cast<double>(frames_ + 1) / scene_.fps;
-  if (auto ok = feed(start, until); !ok) return ok;
+  const double until = static_cast<double>(frames_ + 1) / scene_.fps;
+  if (auto ok = feed(fed_, until); !ok) return ok;
+  fed_ = std::max(fed_, until);
   if (auto ok = fluid_.advance(until - fluid_.stats().time); !ok) return ok;
   ++frames_;
+  return {};
+}
+
+Status FluidRun::step() {
+  if (auto ok = fluid_.step(); !ok) return ok;
+  const double now = fluid_.stats().time;
+  if (auto ok = feed(fed_, now); !ok) return ok;
+  fed_ = std::max(fed_, now);
+  frames_ = std::max(frames_, static_cast<int>(std::floor(now * scene_.fps + 1.0e-6)));
   return {};
 }
 

@@ -111,6 +111,62 @@ TEST(Fluid, EverySolverKeepsACollapsingColumnInItsTank) {
   }
 }
 
+TEST(Fluid, TheMouseDragsTheWaterAlongAndPushesItApart) {
+  // A free block in zero gravity, 10 particles a side (r = 5 mm). Dragged at 1 m/s along +x from its
+  // centre, the water there moves that way (incompressible, it carries the rest of the block along
+  // with it); pushed apart at its top face, the particles under the pointer move away from it.
+  FluidDesc d;
+  d.particle_radius = 0.005F;
+  d.gravity = glm::vec3(0.0F);
+  const float side = 0.1F;
+  const glm::vec3 centre(0.5F * side);
+  const auto mean_velocity_near = [&](const Fluid& f, const glm::vec3& at, float within) {
+    const auto& st = f.store();
+    glm::vec3 v(0.0F), off(0.0F);
+    int n = 0;
+    for (std::size_t i = 0; i < st.size(); ++i) {
+      const glm::vec3 p(st.column(Column::PositionX)[i], st.column(Column::PositionY)[i], st.column(Column::PositionZ)[i]);
+      if (glm::length(p - at) > within) continue;
+      const glm::vec3 u(st.column(Column::VelocityX)[i], st.column(Column::VelocityY)[i], st.column(Column::VelocityZ)[i]);
+      v += u;
+      off += glm::length(p - at) > 1e-6F ? glm::dot(u, glm::normalize(p - at)) : 0.0F;
+      ++n;
+    }
+    return std::pair{v / static_cast<float>(std::max(n, 1)), off.x / static_cast<float>(std::max(n, 1))};
+  };
+  {
+    auto f = Fluid::create(d);
+    ASSERT_TRUE(f.has_value());
+    ASSERT_TRUE(f->add_block(glm::vec3(0.0F), glm::vec3(side)).has_value());
+    f->set_push(centre, 0.03F, 0.0F, glm::vec3(1.0F, 0.0F, 0.0F), 50.0F);
+    ASSERT_TRUE(f->advance(0.05).has_value());
+    const auto [v, away] = mean_velocity_near(*f, centre + glm::vec3(0.025F, 0.0F, 0.0F), 0.015F);  // moved about 2.5 cm
+    EXPECT_GT(v.x, 0.3F);
+    EXPECT_LT(std::fabs(v.y) + std::fabs(v.z), 0.2F * v.x);
+    // Let go: no more drag; the block coasts.
+    f->set_push(centre, 0.0F, 0.0F);
+    const float before = f->stats().max_speed;
+    ASSERT_TRUE(f->advance(0.02).has_value());
+    EXPECT_LE(f->stats().max_speed, before * 1.05F);
+  }
+  {
+    auto f = Fluid::create(d);
+    ASSERT_TRUE(f.has_value());
+    ASSERT_TRUE(f->add_block(glm::vec3(0.0F), glm::vec3(side)).has_value());
+    const glm::vec3 top(0.5F * side, side, 0.5F * side);
+    f->set_push(top, 0.03F, 50.0F);
+    ASSERT_TRUE(f->advance(0.01).has_value());  // 50 m/s^2 for 10 ms: up to 0.5 m/s, 2.5 mm
+    const auto [v, away] = mean_velocity_near(*f, top, 0.03F);
+    EXPECT_GT(away, 0.05F) << "mean speed away from the pointer";
+    EXPECT_LT(v.y, 0.0F) << "the particles under the pointer are pushed down, into the block";
+    // And the pointer's non-finite position is refused (cleared), not kept.
+    f->set_push(glm::vec3(std::nanf("")), 0.03F, 50.0F);
+    const float before = f->stats().max_speed;
+    ASSERT_TRUE(f->advance(0.02).has_value());
+    EXPECT_LE(f->stats().max_speed, before * 1.05F);
+  }
+}
+
 TEST(Fluid, OneAndTwoThreadsGiveTheSameBits) {
   const glm::vec3 tank(0.3F, 0.3F, 0.06F);
   std::vector<float> x[2];

@@ -68,15 +68,20 @@ TEST(FluidScene, NoParticleLeavesItsTankOrEntersTheObstacle) {
   }
 }
 
+// The shipped dam break at twice its particle radius (r = 5 mm, 1000 particles).
+Result<FluidRun> coarse_dam_break() {
+  auto scene = read_fluid_scene_file(KINEMA_SOURCE_DIR "/scenes/fluid-dam-break.json");
+  if (!scene) return tl::unexpected(scene.error());
+  scene->fluid.particle_radius = 0.005F;
+  return FluidRun::create(*scene);
+}
+
 TEST(FluidScene, TheDamBreakFrontFollowsMartinAndMoyce) {
   // The shipped dam break at twice its particle radius (r = 5 mm, 1000 particles): the surge front
   // within 10% of Martin and Moyce 1952, Table 2, at all twelve of its times, read 0.2 in T* later
   // for the gate's opening (the shift the issue allows; the full-resolution run is in docs/sph.md).
-  auto scene = read_fluid_scene_file(KINEMA_SOURCE_DIR "/scenes/fluid-dam-break.json");
-  ASSERT_TRUE(scene.has_value());
-  scene->fluid.particle_radius = 0.005F;
-  auto run = FluidRun::create(*scene);
-  ASSERT_TRUE(run.has_value());
+  auto run = coarse_dam_break();
+  ASSERT_TRUE(run.has_value()) << run.error().message;
   Fluid& fluid = run->fluid();
   ASSERT_EQ(fluid.size(), 1000U);
   const float a = 0.1F, r = 0.005F;
@@ -87,6 +92,22 @@ TEST(FluidScene, TheDamBreakFrontFollowsMartinAndMoyce) {
     ASSERT_TRUE(fluid.advance(t - fluid.stats().time).has_value());
     const double z = (surge_front(fluid, 0.0F, 0.0F, a, 4.0F * r) + r) / a;
     EXPECT_NEAR(z / table_z[k], 1.0, 0.1) << "T* = " << table_t[k] << ": Z* " << z << " against " << table_z[k];
+  }
+}
+
+TEST(FluidScene, TheDamBreakRunsFrameByFramePastItsReflectionsWithoutAnUnphysicalSpeed) {
+  // The same dam break frame by frame, as kinema run and the studio run it, for 1.5 s (the surge
+  // climbs the far wall at 0.3 s and falls back). Landing each frame once took a step of 3 us, whose
+  // density solve set particles moving at 150 m/s (t = 0.95 s) and blew up at 1.07 s. Energy bounds
+  // every speed: a particle can at most fall from the column's top, sqrt(2 g 2a) = 2.0 m/s, plus the
+  // surge's inviscid front speed 2 sqrt(g 2a) = 2.8 m/s; nothing may go faster than that sum.
+  auto run = coarse_dam_break();
+  ASSERT_TRUE(run.has_value()) << run.error().message;
+  const double a = 0.1, bound = std::sqrt(2.0 * 9.81 * 2.0 * a) + 2.0 * std::sqrt(9.81 * 2.0 * a);
+  for (int f = 0; f < 90; ++f) {
+    auto ok = run->frame();
+    ASSERT_TRUE(ok.has_value()) << "frame " << f << ": " << ok.error().message;
+    ASSERT_LT(run->fluid().stats().max_speed, bound) << "frame " << f;
   }
 }
 
@@ -102,6 +123,11 @@ TEST(FluidScene, AnInletPoursOneLatticeDiscPerSpacingTravelled) {
   ASSERT_TRUE(run.has_value());
   for (int f = 0; f < 8; ++f) ASSERT_TRUE(run->frame().has_value());
   EXPECT_EQ(run->fluid().size(), 30U * 21U);
+  // The same by steps (the studio's loop): the inlets are fed up to each step's end.
+  auto stepped = FluidRun::create(*scene);
+  ASSERT_TRUE(stepped.has_value());
+  while (stepped->fluid().stats().time < 0.8) ASSERT_TRUE(stepped->step().has_value());
+  EXPECT_EQ(stepped->fluid().size(), 30U * 21U);
   // Each particle moves on at the inlet's speed in a fluid with no pressure (a single file of discs).
   float slowest = 1e9F;
   for (const float vx : run->fluid().store().column(Column::VelocityX)) slowest = std::min(slowest, vx);

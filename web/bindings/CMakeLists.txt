@@ -2,9 +2,9 @@
 # SPDX-FileCopyrightText: Kinema contributors
 # The engine for JavaScript: one ES module (kinema_web.mjs + kinema_web.wasm) that the studio, the
 # node binding tests and the wasm benchmarks all load.
-add_executable(kinema_web anim_bindings.cpp curve_bindings.cpp particles_bindings.cpp bench_bindings.cpp ${PROJECT_SOURCE_DIR}/tests/tools/curve_sample_hash.cpp)
+add_executable(kinema_web anim_bindings.cpp curve_bindings.cpp particles_bindings.cpp fluid_bindings.cpp bench_bindings.cpp ${PROJECT_SOURCE_DIR}/tests/tools/curve_sample_hash.cpp)
 target_include_directories(kinema_web PRIVATE ${PROJECT_SOURCE_DIR}/tests/tools ${PROJECT_SOURCE_DIR}/bench)
-target_link_libraries(kinema_web PRIVATE kinema::anim kinema::particles)
+target_link_libraries(kinema_web PRIVATE kinema::anim kinema::particles kinema::sph)
 set_target_properties(kinema_web PROPERTIES SUFFIX ".mjs" RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/web)
 target_link_options(kinema_web PRIVATE --bind -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createKinema
                     -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=web,worker,node -sFILESYSTEM=0)

@@ -131,8 +131,47 @@ export interface ParticleWorld extends EmbindObject {
   pinned(): Uint32Array;
 }
 
+export interface FluidStats {
+  time: number;
+  steps: number;
+  dt: number;
+  pressureIterations: number;
+  divergenceIterations: number;
+  densityError: number;
+  maxSpeed: number;
+  neighbours: number;
+}
+
+export interface FluidWorld extends EmbindObject {
+  /** Reads a fluid scene ("format": "kinema-fluid") and starts it: '' or an error naming the JSON path. */
+  load(json: string): string;
+  /** One frame of the scene (1 / fps seconds, inlets fed): '' or a blow-up message. */
+  frame(): string;
+  /** One CFL time step: '' or a blow-up message. */
+  step(): string;
+  /** Particles within radius of (x, y, z) accelerate away at strength m/s^2 (negative: towards) and are
+   *  dragged towards the velocity (vx, vy, vz) m/s at rate per second; strength and rate 0 let go. */
+  push(x: number, y: number, z: number, radius: number, strength: number, vx: number, vy: number, vz: number, rate: number): void;
+  size(): number;
+  capacity(): number;
+  leftOut(): number;
+  radius(): number;
+  fps(): number;
+  restDensity(): number;
+  name(): string;
+  /** The last step's numbers as JSON (FluidStats). */
+  stats(): string;
+  /** 'position_x' .. 'velocity_z', 'density', 'pressure' as a view of capacity() floats; null for an unknown name. */
+  column(name: string): Float32Array | null;
+  /** The boundary particles as x, y, z triples, until the next load. */
+  boundary(): Float32Array;
+}
+
 export interface KinemaModule {
   ParticleWorld: new () => ParticleWorld;
+  FluidWorld: new () => FluidWorld;
+  /** A PLY file's bytes as the fluid scene's inline mesh JSON ({"vertices", "triangles"}), or {"error": ...}. */
+  plyMeshJson(bytes: Uint8Array, name: string): string;
   AnimClip: new () => AnimClip;
   AnimGltf: new () => AnimGltf;
   /** three.js's Quaternion.setFromEuler: [x, y, z, w]. */

@@ -32,4 +32,10 @@ export const pages: StudioPage[] = [
     summary:
       'The lecture\'s projectile (0.1 kg, v0 = (1, 2) m/s, F = (0, -10) N, dt = 0.1 s) with explicit Euler, semi-implicit Euler, Verlet and RK4 against the exact path, the first steps in a table and the error against dt on log axes, with and without drag.',
   },
+  {
+    href: 'fluid.html',
+    title: 'SPH fluids',
+    summary:
+      'A dam break, a double dam break, a drop into a pool and water poured over a sphere, simulated by DFSPH (or the weakly compressible solvers of Becker and Teschner and of Mueller) with walls of boundary particles: spheres coloured by speed, density or pressure; push the water with the mouse; switch solver, kernel and neighbour structure and change every parameter live.',
+  },
 ];

@@ -13,7 +13,6 @@
 // URL flags: ?scene=NAME, ?autoplay=0 (the simulation advances only when a test asks it to).
 import GUI from 'lil-gui';
 import * as THREE from 'three';
-import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 
 import cloth from '../../scenes/cloth.json?raw';
 import fire from '../../scenes/fire.json?raw';
@@ -25,6 +24,7 @@ import snow from '../../scenes/snow.json?raw';
 import './style.css';
 import { loadEngine } from './engine';
 import { FrameHud } from './hud';
+import { createView3d } from './view3d';
 import { spriteSheetTexture, spriteTexture, type SpriteKind } from './sprites';
 
 const kinema = await loadEngine();
@@ -59,18 +59,11 @@ const errorEl = document.getElementById('error')!;
 const infoEl = document.getElementById('info')!;
 
 // --- the view ------------------------------------------------------------------------------------
-const view = document.getElementById('view')!;
-const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
-view.appendChild(renderer.domElement);
-const scene = new THREE.Scene();
-scene.background = new THREE.Color(0x101216);
+const { renderer, scene, camera, controls, resize, ray: pointerRay, screenOf: pageOf } = createView3d(45, 0.05, 300);
 scene.add(new THREE.HemisphereLight(0xdfe8ff, 0x202020, 1.6));
 const sun = new THREE.DirectionalLight(0xffffff, 1.4);
 sun.position.set(3, 6, 4);
 scene.add(sun);
-const camera = new THREE.PerspectiveCamera(45, 1, 0.05, 300);
-const controls = new OrbitControls(camera, renderer.domElement);
-controls.enableDamping = false;
 scene.add(new THREE.GridHelper(12, 24, 0x2a2e36, 0x1c1f25));
 
 // One attribute per column: x, y and z are separate columns of the store (structure of arrays), so
@@ -429,12 +422,8 @@ renderer.domElement.addEventListener('pointerdown', (e) => {
 });
 renderer.domElement.addEventListener('pointermove', (e) => {
   if (dragging < 0) return;
-  const rect = renderer.domElement.getBoundingClientRect();
-  const ndc = new THREE.Vector2(((e.clientX - rect.left) / rect.width) * 2 - 1, -((e.clientY - rect.top) / rect.height) * 2 + 1);
-  const ray = new THREE.Raycaster();
-  ray.setFromCamera(ndc, camera);
   const hit = new THREE.Vector3();
-  if (ray.ray.intersectPlane(dragPlane, hit)) world.place(dragging, hit.x, hit.y, hit.z);
+  if (pointerRay(e).intersectPlane(dragPlane, hit)) world.place(dragging, hit.x, hit.y, hit.z);
 });
 renderer.domElement.addEventListener('pointerup', () => {
   dragging = -1;
@@ -442,16 +431,6 @@ renderer.domElement.addEventListener('pointerup', () => {
 });
 
 // --- the loop -----------------------------------------------------------------------------------
-function resize(): void {
-  const w = view.clientWidth;
-  const h = view.clientHeight;
-  renderer.setPixelRatio(devicePixelRatio);
-  renderer.setSize(w, h, false);
-  camera.aspect = w / Math.max(1, h);
-  camera.updateProjectionMatrix();
-}
-addEventListener('resize', resize);
-
 function advance(): string {
   const error = hud.engineCall(() => world.step(0));
   if (error) {
@@ -514,9 +493,5 @@ interface Hooks {
     upload();
     renderer.render(scene, camera);
   },
-  screenOf(i) {
-    const rect = renderer.domElement.getBoundingClientRect();
-    const p = new THREE.Vector3(columnViews[0][i], columnViews[1][i], columnViews[2][i]).project(camera);
-    return [rect.left + ((p.x + 1) / 2) * rect.width, rect.top + ((1 - p.y) / 2) * rect.height];
-  },
+  screenOf: (i) => pageOf(new THREE.Vector3(columnViews[0][i], columnViews[1][i], columnViews[2][i])),
 };

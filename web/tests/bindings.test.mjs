@@ -107,3 +107,59 @@ test('bad input comes back as a message, and the old curve stays', () => {
   assert.equal(c.basisCount(), 4);
   c.delete();
 });
+
+// A binary little-endian PLY of kinema run's fluid frames: the header, then n records of 8 floats
+// (x y z vx vy vz density pressure).
+function readFluidPly(file) {
+  const bytes = fs.readFileSync(file);
+  const end = bytes.indexOf('end_header\n') + 'end_header\n'.length;
+  const header = bytes.subarray(0, end).toString('latin1');
+  const n = Number(/element vertex (\d+)/.exec(header)[1]);
+  const floats = new Float32Array(bytes.buffer.slice(bytes.byteOffset + end, bytes.byteOffset + end + n * 32));
+  return { n, floats };
+}
+
+test('a fluid world in wasm runs a scene to the same bits as kinema run natively', () => {
+  const native = path.join(root, 'build/release/apps/kinema/kinema');
+  assert.ok(fs.existsSync(native), `${native} is missing: build the native preset first`);
+  const scene = JSON.parse(fs.readFileSync(path.join(root, 'scenes/fluid-dam-break.json'), 'utf8'));
+  scene.fluid.particleRadius = 0.005;  // 1000 particles
+  scene.fluid.threads = 1;
+  const dir = fs.mkdtempSync(path.join(fs.realpathSync('/tmp'), 'kinema-fluid-'));
+  const file = path.join(dir, 'scene.json');
+  fs.writeFileSync(file, JSON.stringify(scene));
+  execFileSync(native, ['run', file, '--frames', '12', '--out', path.join(dir, 'out')], { stdio: 'ignore' });
+  const { n, floats } = readFluidPly(path.join(dir, 'out/frame_00011.ply'));
+
+  const world = new kinema.FluidWorld();
+  assert.equal(world.load(JSON.stringify(scene)), '');
+  for (let f = 0; f < 12; f++) assert.equal(world.frame(), '', `frame ${f}`);
+  assert.equal(world.size(), n);
+  const columns = ['position_x', 'position_y', 'position_z', 'velocity_x', 'velocity_y', 'velocity_z', 'density', 'pressure'].map((c) => world.column(c));
+  let differing = 0;
+  for (let i = 0; i < n; i++) {
+    for (let c = 0; c < 8; c++) if (!Object.is(columns[c][i], floats[8 * i + c])) differing++;
+  }
+  assert.equal(differing, 0, 'values that differ between wasm and native');
+  const stats = JSON.parse(world.stats());
+  assert.ok(Math.abs(stats.time - 12 / 60) < 1e-6, `t = ${stats.time}`);
+  assert.ok(stats.steps > 12 && stats.maxSpeed > 0.5, `${stats.steps} steps, ${stats.maxSpeed} m/s`);
+  world.delete();
+  fs.rmSync(dir, { recursive: true, force: true });
+});
+
+test('fluid scenes with bad input come back as a message naming the field; a PLY mesh comes back inline', () => {
+  const world = new kinema.FluidWorld();
+  assert.equal(world.load('{"format": "kinema-fluid", "version": 1, "fluid": {"solver": "sph"}}'),
+    'fluid.solver: expected "dfsph", "becker2007" or "mueller2003", found "sph"');
+  assert.equal(world.size(), 0, 'nothing loaded');
+  assert.equal(world.step(), 'no scene');
+  const ply = fs.readFileSync(path.join(root, 'scenes/meshes/icosphere.ply'));
+  const mesh = JSON.parse(kinema.plyMeshJson(new Uint8Array(ply), 'icosphere.ply'));
+  // An icosphere of subdivision 2: 162 vertices, 320 triangles, all on the unit sphere.
+  assert.equal(mesh.vertices.length, 162);
+  assert.equal(mesh.triangles.length, 320);
+  for (const v of mesh.vertices) near(Math.hypot(...v), 1, 1e-6, 'vertex radius');
+  assert.match(JSON.parse(kinema.plyMeshJson(new Uint8Array([1, 2, 3]), 'bad.ply')).error, /bad\.ply/);
+  world.delete();
+});

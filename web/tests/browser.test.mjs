@@ -433,3 +433,129 @@ test('the integrators page shows the lecture\'s steps and each integrator\'s ord
   assert.deepEqual(problems, []);
   await page.close();
 });
+
+// The fluid page's particles as plain arrays (positions and speeds of the live ones).
+function fluidState() {
+  const w = window.__studio.world;
+  const n = w.size();
+  const c = (name) => Array.from(w.column(name).slice(0, n));
+  const [x, y, z, vx, vy, vz] = ['position_x', 'position_y', 'position_z', 'velocity_x', 'velocity_y', 'velocity_z'].map(c);
+  return { n, x, y, z, speed: vx.map((v, i) => Math.hypot(v, vy[i], vz[i])), radius: w.radius() };
+}
+
+test('the fluid page runs a dam break until the water settles level inside its tank', async () => {
+  const { page, problems } = await open('fluid.html?autoplay=0&scene=dam-break&radius=0.005');
+  // Water's own viscosity (1e-6 m^2/s) and free-slip walls damp a sloshing tank over minutes at
+  // this resolution; the test thickens it to 1e-3 m^2/s (a light oil) against no-slip walls, so
+  // that five seconds settle it (a seiche in a layer H deep decays in about H^2 / nu = 1 s).
+  const r = await page.evaluate(`(() => {
+    const fluidState = ${fluidState.toString()};
+    window.__studio.edit().fluid.viscosity = 0.001;
+    window.__studio.edit().boundaries[0].viscosity = 0.001;
+    window.__studio.restart();
+    const error = window.__studio.frames(300);
+    return { error, box: window.__studio.container(), ...fluidState() };
+  })()`);
+  assert.equal(r.error, '');
+  // The shipped column, 0.1 x 0.2 x 0.05 m on a lattice of 2r = 1 cm: 10 x 20 x 5 particles.
+  assert.equal(r.n, 1000);
+  const [lo, hi] = r.box;
+  const outside = r.x.filter((x, i) => x < lo[0] || x > hi[0] || r.y[i] < lo[1] || r.y[i] > hi[1] || r.z[i] < lo[2] || r.z[i] > hi[2]).length;
+  assert.equal(outside, 0, 'no particle left the tank');
+  // Five seconds on, the water lies still and level: the column's volume (0.1 x 0.2 m in section)
+  // spread over the 0.6 m tank stands 0.2 / 6 = 33 mm deep, so the particles' mean height is half
+  // of that, and none is higher than that depth and a particle or two.
+  const mean = r.speed.reduce((a, b) => a + b, 0) / r.n;
+  const meanY = r.y.reduce((a, b) => a + b, 0) / r.n;
+  const top = Math.max(...r.y);
+  const depth = 0.2 / 6;
+  assert.ok(mean < 0.01, `mean speed ${mean} m/s after 5 s`);
+  assert.ok(Math.abs(meanY - depth / 2) < 0.1 * depth, `mean height ${meanY} m against ${depth / 2} m`);
+  assert.ok(top < depth + 4 * r.radius, `the highest particle at ${top} m (depth ${depth} m)`);
+  await page.evaluate(() => window.__studio.render());
+  await page.screenshot({ path: path.join(shots, 'fluid-dam-break.png') });
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('every fluid scene runs with each solver, kernel and neighbour structure and draws every particle', async () => {
+  const { page, problems } = await open('fluid.html?autoplay=0&radius=0.006');
+  for (const name of ['dam-break', 'double-dam-break', 'drop-into-pool', 'pour-over-obstacle']) {
+    const r = await page.evaluate((n) => {
+      window.__studio.show(n);
+      const error = window.__studio.frames(20);
+      window.__studio.render();
+      return { error, count: window.__studio.world.size(), drawn: window.__studio.drawCount() };
+    }, name);
+    assert.equal(r.error, '', name);
+    assert.ok(r.count > 100, `${name}: ${r.count} particles`);
+    assert.equal(r.drawn, r.count, `${name}: every particle is drawn`);
+    const lit = await countPixels(page, 'bright');
+    assert.ok(lit > 500, `${name}: ${lit} bright pixels`);
+    await page.screenshot({ path: path.join(shots, `fluid-${name}.png`) });
+  }
+  // The panel's choices all run: the page restarts the scene from the edited JSON.
+  for (const [key, values] of [['solver', ['becker2007', 'mueller2003', 'dfsph']], ['linearSolver', ['jacobi', 'cg']], ['kernel', ['wendland', 'mueller2003', 'cubic']], ['neighbourSearch', ['kdtree', 'octree', 'grid']]]) {
+    for (const v of values) {
+      const r = await page.evaluate(([k, value]) => {
+        const s = window.__studio;
+        s.show('dam-break');
+        s.edit().fluid[k] = value;
+        s.restart();
+        return { error: s.frames(10), loaded: document.getElementById('error').textContent, count: s.world.size() };
+      }, [key, v]);
+      assert.equal(r.loaded, '', `${key} ${v}`);
+      assert.equal(r.error, '', `${key} ${v}`);
+      assert.ok(r.count > 100, `${key} ${v}: ${r.count} particles`);
+    }
+  }
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('pressing on the water and dragging moves it along with the pointer', async () => {
+  const { page, problems } = await open('fluid.html?autoplay=0&scene=drop-into-pool&radius=0.008');
+  // The same 12 steps twice, from the same start: once left alone, once dragged to the right from
+  // the middle of the pool's front top edge.
+  const run = async (drag) => {
+    await page.evaluate(() => window.__studio.show('drop-into-pool'));
+    await page.evaluate(() => window.__studio.render());
+    const at = await page.evaluate(() => {
+      const w = window.__studio.world;
+      const [x, y, z] = ['position_x', 'position_y', 'position_z'].map((c) => w.column(c));
+      let best = -1, bestD = Infinity;
+      for (let i = 0; i < w.size(); i++) {
+        const d = Math.hypot(x[i] - 0.16, y[i] - 0.06, z[i] - 0.31);
+        if (d < bestD) { bestD = d; best = i; }
+      }
+      return { i: best, xy: window.__studio.screenOf(best), p: [x[best], y[best], z[best]] };
+    });
+    let error = '';
+    if (drag) {
+      await page.mouse.move(at.xy[0], at.xy[1]);
+      await page.mouse.down();
+    }
+    // One pointer move per step, as the page's loop sees a moving pointer.
+    for (let k = 0; k < 12; k++) {
+      if (drag) await page.mouse.move(at.xy[0] + 4 * (k + 1), at.xy[1]);
+      error ||= await page.evaluate(() => window.__studio.step(1));
+    }
+    if (drag) await page.mouse.up();
+    const r = await page.evaluate(`(() => { const fluidState = ${fluidState.toString()}; const w = window.__studio.world;
+      return { ...fluidState(), vx: Array.from(w.column('velocity_x').slice(0, w.size())) }; })()`);
+    return { ...r, at, error };
+  };
+  const calm = await run(false);
+  const dragged = await run(true);
+  assert.equal(calm.error, '');
+  assert.equal(dragged.error, '');
+  // The water within 4 cm of the pressed point (the pointer dragged 5 cm of water that way) moves
+  // right, the pointer's way (+x on the screen and in the world), and much faster than left alone.
+  const p = dragged.at.p;
+  const near = (s) => s.x.map((x, i) => i).filter((i) => Math.hypot(s.x[i] - p[0], s.y[i] - p[1], s.z[i] - p[2]) < 0.04);
+  const meanVx = (s) => near(s).reduce((a, i) => a + s.vx[i], 0) / Math.max(1, near(s).length);
+  assert.ok(near(dragged).length > 20, `${near(dragged).length} particles near the pointer`);
+  assert.ok(meanVx(dragged) > 0.03 && meanVx(dragged) > meanVx(calm) + 0.03, `dragged ${meanVx(dragged)} m/s to the right against ${meanVx(calm)} m/s left alone`);
+  assert.deepEqual(problems, []);
+  await page.close();
+});

@@ -159,9 +159,11 @@ class Fluid {
   /// One time step of the CFL condition's length (at most max_dt).
   Status step();
 
-  /// Pushes particles within `radius` of `centre` with acceleration `strength` (m/s^2) away from it
-  /// (negative: towards), for the next steps until cleared with strength 0. The studio's mouse.
-  void set_push(const glm::vec3& centre, float radius, float strength) noexcept;
+  /// The studio's mouse, for the next steps until cleared with strength and rate 0: particles within
+  /// `radius` of `centre` accelerate away from it at up to `strength` m/s^2 (negative: towards it),
+  /// and relax towards `velocity` at up to `rate` per second (the pointer dragging the water along);
+  /// both fade linearly to nothing at the radius. Non-finite input clears it.
+  void set_push(const glm::vec3& centre, float radius, float strength, const glm::vec3& velocity = glm::vec3(0.0F), float rate = 0.0F) noexcept;
 
   [[nodiscard]] std::uint32_t size() const noexcept;
   [[nodiscard]] const particles::ParticleStore& store() const noexcept;

@@ -58,6 +58,9 @@ class FluidRun {
   static Result<FluidRun> create(const FluidScene& scene);
   /// Advances one frame (1 / fps seconds), feeding the inlets.
   Status frame();
+  /// Advances one CFL time step, then feeds the inlets up to the new time (the studio's real-time
+  /// loop, one step per drawn frame); frame() afterwards goes on to the next frame's end.
+  Status step();
   [[nodiscard]] const Fluid& fluid() const noexcept { return fluid_; }
   [[nodiscard]] Fluid& fluid() noexcept { return fluid_; }
   [[nodiscard]] std::uint32_t left_out() const noexcept { return left_out_; }
@@ -69,6 +72,7 @@ class FluidRun {
   FluidScene scene_;
   Fluid fluid_;
   std::vector<double> emitted_;  // per inlet: the distance its layers have travelled, m
+  double fed_ = 0.0;             // the inlets have poured up to this time, s
   std::uint32_t left_out_ = 0;
   int frames_ = 0;
 };

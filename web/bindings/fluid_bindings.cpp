@@ -1,0 +1,152 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: Kinema contributors
+// embind bindings of the SPH module for the studio. A FluidWorld runs one fluid scene (Kinema's
+// "kinema-fluid" JSON, as kinema run reads it); positions, velocities, density and pressure come
+// back as Float32Array views over the fluid's own columns (capacity() floats each, the live
+// particles first), so the page draws them without copying. Ask for the views again after a load
+// or a step that changed the particle count, since other allocations can grow wasm memory.
+#include <emscripten/bind.h>
+#include <emscripten/val.h>
+
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "kinema/core/triangle_mesh.h"
+#include "kinema/sph/scene.h"
+
+namespace kinema::web {
+namespace {
+
+using namespace kinema::sph;
+using kinema::particles::Column;
+
+/// A PLY file's bytes as the scene format's inline mesh, {"vertices": [...], "triangles": [...]},
+/// or {"error": message}: the studio has no file system, so it reads a scene's mesh files itself
+/// and puts them inline.
+std::string ply_mesh_json(const std::string& bytes, const std::string& name) {
+  auto mesh = ply_from_bytes(bytes, name);
+  if (!mesh) return nlohmann::json{{"error", mesh.error().message}}.dump();
+  nlohmann::json v = nlohmann::json::array(), t = nlohmann::json::array();
+  for (const auto& p : mesh->positions) v.push_back({p.x, p.y, p.z});
+  for (const auto& tri : mesh->triangles) t.push_back({tri[0], tri[1], tri[2]});
+  return nlohmann::json{{"vertices", v}, {"triangles", t}}.dump();
+}
+
+class FluidWorld {
+ public:
+  /// Reads a scene and starts it: '' or the error (the previous scene stays).
+  std::string load(const std::string& json) {
+    auto scene = fluid_scene_from_json_text(json);
+    if (!scene) return scene.error().message;
+    auto run = FluidRun::create(*scene);
+    if (!run) return run.error().message;
+    scene_ = std::move(*scene);
+    run_.emplace(std::move(*run));
+    return "";
+  }
+  /// One frame of the scene (1 / fps seconds in CFL steps, the inlets fed): '' or the blow-up message.
+  std::string frame() {
+    if (!run_) return "no scene";
+    auto ok = run_->frame();
+    return ok ? "" : ok.error().message;
+  }
+  /// One time step of the CFL condition's length, the inlets fed up to its end (the studio's loop).
+  std::string step() {
+    if (!run_) return "no scene";
+    auto ok = run_->step();
+    return ok ? "" : ok.error().message;
+  }
+  /// The mouse: particles within `radius` of (x, y, z) accelerate away at `strength` m/s^2 (negative:
+  /// towards it) and are dragged towards the velocity (vx, vy, vz) at `rate` per second; 0 and 0 let go.
+  void push(double x, double y, double z, double radius, double strength, double vx, double vy, double vz, double rate) {
+    const auto f = [](double v) { return static_cast<float>(v); };
+    if (run_) run_->fluid().set_push({f(x), f(y), f(z)}, f(radius), f(strength), {f(vx), f(vy), f(vz)}, f(rate));
+  }
+  int size() const { return run_ ? static_cast<int>(run_->fluid().size()) : 0; }
+  int capacity() const { return run_ ? static_cast<int>(run_->fluid().store().capacity()) : 0; }
+  int leftOut() const { return run_ ? static_cast<int>(run_->left_out()) : 0; }
+  double radius() const { return scene_.fluid.particle_radius; }
+  double fps() const { return scene_.fps; }
+  double restDensity() const { return scene_.fluid.rest_density; }
+  std::string name() const { return scene_.name; }
+  /// The last step's numbers as JSON: time, steps, dt, pressureIterations, divergenceIterations,
+  /// densityError, maxSpeed, neighbours.
+  std::string stats() const {
+    if (!run_) return "{}";
+    const StepStats& s = run_->fluid().stats();
+    return nlohmann::json{{"time", s.time},
+                          {"steps", s.steps},
+                          {"dt", s.dt},
+                          {"pressureIterations", s.pressure_iterations},
+                          {"divergenceIterations", s.divergence_iterations},
+                          {"densityError", s.density_error},
+                          {"maxSpeed", s.max_speed},
+                          {"neighbours", s.neighbours}}
+        .dump();
+  }
+  /// A column by name: position_x/y/z, velocity_x/y/z (m/s), density (kg/m^3), pressure (Pa); a view
+  /// of capacity() floats, or null.
+  emscripten::val column(const std::string& name) const {
+    if (!run_) return emscripten::val::null();
+    const Fluid& f = run_->fluid();
+    const auto& st = f.store();
+    const float* data = nullptr;
+    if (name == "density") {
+      data = f.density().data();
+    } else if (name == "pressure") {
+      data = f.pressure().data();
+    } else {
+      const int index = st.find_column(name);
+      if (index < 0) return emscripten::val::null();
+      data = st.column_data(static_cast<std::size_t>(index));
+    }
+    return emscripten::val(emscripten::typed_memory_view(st.capacity(), data));
+  }
+  /// The boundary particles as x, y, z triples (a copy, for drawing the walls; valid until the next load).
+  emscripten::val boundary() {
+    wall_.clear();
+    if (run_) {
+      const Fluid& f = run_->fluid();
+      for (std::size_t i = 0; i < f.boundary_x().size(); ++i) {
+        wall_.push_back(f.boundary_x()[i]);
+        wall_.push_back(f.boundary_y()[i]);
+        wall_.push_back(f.boundary_z()[i]);
+      }
+    }
+    return emscripten::val(emscripten::typed_memory_view(wall_.size(), wall_.data()));
+  }
+
+ private:
+  FluidScene scene_;
+  std::optional<FluidRun> run_;
+  std::vector<float> wall_;
+};
+
+}  // namespace
+
+EMSCRIPTEN_BINDINGS(kinema_sph) {
+  emscripten::function("plyMeshJson", &ply_mesh_json);
+  emscripten::class_<FluidWorld>("FluidWorld")
+      .constructor<>()
+      .function("load", &FluidWorld::load)
+      .function("frame", &FluidWorld::frame)
+      .function("step", &FluidWorld::step)
+      .function("push", &FluidWorld::push)
+      .function("size", &FluidWorld::size)
+      .function("capacity", &FluidWorld::capacity)
+      .function("leftOut", &FluidWorld::leftOut)
+      .function("radius", &FluidWorld::radius)
+      .function("fps", &FluidWorld::fps)
+      .function("restDensity", &FluidWorld::restDensity)
+      .function("name", &FluidWorld::name)
+      .function("stats", &FluidWorld::stats)
+      .function("column", &FluidWorld::column)
+      .function("boundary", &FluidWorld::boundary);
+}
+
+}  // namespace kinema::web
