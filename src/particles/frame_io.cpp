@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: Kinema contributors
 #include "kinema/particles/frame_io.h"
 
+#include "kinema/core/bytes.h"
 #include "kinema/core/file.h"
 
 #include <algorithm>
@@ -18,12 +19,6 @@ std::uint8_t to_srgb8(float linear) {
   return static_cast<std::uint8_t>(std::lround(s * 255.0F));
 }
 
-void put_float(std::string& out, float v) {
-  char b[4];
-  std::memcpy(b, &v, 4);  // little-endian hosts only (x86, wasm), as the header says
-  out.append(b, 4);
-}
-
 }  // namespace
 
 std::string frame_bytes(const ParticleStore& s, FrameFormat format) {
@@ -37,13 +32,13 @@ std::string frame_bytes(const ParticleStore& s, FrameFormat format) {
     out.reserve(out.size() + n * 32);
     for (std::size_t i = 0; i < n; ++i) {
       for (Column c : {Column::PositionX, Column::PositionY, Column::PositionZ, Column::VelocityX, Column::VelocityY, Column::VelocityZ}) {
-        put_float(out, col(c)[i]);
+        append_le(out, col(c)[i]);
       }
       out.push_back(static_cast<char>(to_srgb8(col(Column::ColorR)[i])));
       out.push_back(static_cast<char>(to_srgb8(col(Column::ColorG)[i])));
       out.push_back(static_cast<char>(to_srgb8(col(Column::ColorB)[i])));
       out.push_back(static_cast<char>(std::lround(std::clamp(col(Column::ColorA)[i], 0.0F, 1.0F) * 255.0F)));
-      put_float(out, col(Column::Size)[i]);
+      append_le(out, col(Column::Size)[i]);
     }
     return out;
   }

@@ -846,10 +846,11 @@ Status Fluid::State::run_step(const K& k) {
 
   // Divergence solve (Bender and Koschier 2015, algorithm 2) with the last step's length. Bender and
   // Koschier (and SPlisHSPlasH, and the Jacobi option here) correct only compressing particles; by
-  // conjugate gradients every particle with a full neighbourhood is corrected both ways, expanding too. One-sided, the density solve's correction of
-  // a step (a velocity that moves particles back to rest density) is left in the velocities, the next
-  // step reverses it, and a column at rest rocks up and down every other step (2 mm/s in a 20-layer
-  // column, for ever); two-sided, the divergence solve takes it out and the column settles.
+  // conjugate gradients every particle with a full neighbourhood is corrected both ways, expanding too.
+  // One-sided, the density solve's correction of a step (a velocity that moves particles back to rest
+  // density) is left in the velocities, the next step reverses it, and a column at rest rocks up and
+  // down every other step (2 mm/s in a 20-layer column, for ever); two-sided, the divergence solve
+  // takes it out and the column settles.
   const auto neighbourhood = [&](std::size_t i) {
     return fluid_nb.count(static_cast<std::uint32_t>(i)) + (has_boundary ? boundary_nb.count(static_cast<std::uint32_t>(i)) : 0U);
   };
@@ -1059,18 +1060,14 @@ Status Fluid::State::run_step(const K& k) {
           for (const std::uint32_t j : fluid_nb.of(static_cast<std::uint32_t>(i))) {
             a -= (mass * (pi + pressure[j]) / (2.0F * rho[j])) * k.grad(rij(i, j));
           }
-          if (has_boundary) {
-            for (const std::uint32_t j : boundary_nb.of(static_cast<std::uint32_t>(i))) a -= (rho0 * BV[j] * pi / rho[i]) * k.grad(rib(i, j));
-          }
+          a -= (rho0 * pi / rho[i]) * gb(i);  // the walls, gb_i = sum_b V_b grad W_ib (0 without walls)
           a /= rho[i];
         } else {
           const float di = pi / (rho[i] * rho[i]);
           for (const std::uint32_t j : fluid_nb.of(static_cast<std::uint32_t>(i))) {
             a -= (mass * (di + pressure[j] / (rho[j] * rho[j]))) * k.grad(rij(i, j));
           }
-          if (has_boundary) {
-            for (const std::uint32_t j : boundary_nb.of(static_cast<std::uint32_t>(i))) a -= (2.0F * rho0 * BV[j] * di) * k.grad(rib(i, j));
-          }
+          a -= (2.0F * rho0 * di) * gb(i);  // the walls
         }
         // The pressure acceleration reads positions and pressures only, so no staging.
         vx[i] += dt * a.x;

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/json_fields.h"
+#include "kinema/core/bytes.h"
 #include "kinema/core/file.h"
 #include "kinema/core/format.h"
 
@@ -132,26 +133,6 @@ Status inlet(const json& j, const std::string& path, FluidInlet& in) {
   if (j.contains("start")) KINEMA_TRY(json_fields::number_in(j["start"], path + ".start", in.start, 0.0F, 1.0e9F));
   if (j.contains("stop")) KINEMA_TRY(json_fields::number_in(j["stop"], path + ".stop", in.stop, 0.0F, 1.0e9F));
   return {};
-}
-
-void put_float(std::string& out, float v) {
-  char b[4];
-  std::memcpy(b, &v, 4);
-  out.append(b, 4);
-}
-
-void put_float_big(std::string& out, float v) {
-  char b[4];
-  std::memcpy(b, &v, 4);
-  if constexpr (std::endian::native == std::endian::little) std::swap(b[0], b[3]), std::swap(b[1], b[2]);
-  out.append(b, 4);
-}
-
-void put_int_big(std::string& out, std::int32_t v) {
-  char b[4];
-  std::memcpy(b, &v, 4);
-  if constexpr (std::endian::native == std::endian::little) std::swap(b[0], b[3]), std::swap(b[1], b[2]);
-  out.append(b, 4);
 }
 
 }  // namespace
@@ -309,7 +290,7 @@ std::string fluid_frame_bytes(const Fluid& fluid, FluidFrameFormat format) {
           "property float density\nproperty float pressure\nend_header\n";
     out.reserve(out.size() + n * 32);
     for (std::size_t i = 0; i < n; ++i) {
-      for (const float v : {x[i], y[i], z[i], vx[i], vy[i], vz[i], rho[i], p[i]}) put_float(out, v);
+      for (const float v : {x[i], y[i], z[i], vx[i], vy[i], vz[i], rho[i], p[i]}) append_le(out, v);
     }
     return out;
   }
@@ -317,25 +298,25 @@ std::string fluid_frame_bytes(const Fluid& fluid, FluidFrameFormat format) {
   out = "# vtk DataFile Version 3.0\nKinema SPH fluid (SI units)\nBINARY\nDATASET POLYDATA\nPOINTS " + std::to_string(n) + " float\n";
   out.reserve(out.size() + n * 48 + 256);
   for (std::size_t i = 0; i < n; ++i) {
-    put_float_big(out, x[i]);
-    put_float_big(out, y[i]);
-    put_float_big(out, z[i]);
+    append_be(out, x[i]);
+    append_be(out, y[i]);
+    append_be(out, z[i]);
   }
   out += "\nVERTICES " + std::to_string(n) + " " + std::to_string(2 * n) + "\n";
   for (std::size_t i = 0; i < n; ++i) {
-    put_int_big(out, 1);
-    put_int_big(out, static_cast<std::int32_t>(i));
+    append_be(out, std::int32_t{1});
+    append_be(out, static_cast<std::int32_t>(i));
   }
   out += "\nPOINT_DATA " + std::to_string(n) + "\nVECTORS velocity float\n";
   for (std::size_t i = 0; i < n; ++i) {
-    put_float_big(out, vx[i]);
-    put_float_big(out, vy[i]);
-    put_float_big(out, vz[i]);
+    append_be(out, vx[i]);
+    append_be(out, vy[i]);
+    append_be(out, vz[i]);
   }
   out += "\nSCALARS density float 1\nLOOKUP_TABLE default\n";
-  for (std::size_t i = 0; i < n; ++i) put_float_big(out, rho[i]);
+  for (std::size_t i = 0; i < n; ++i) append_be(out, rho[i]);
   out += "\nSCALARS pressure float 1\nLOOKUP_TABLE default\n";
-  for (std::size_t i = 0; i < n; ++i) put_float_big(out, p[i]);
+  for (std::size_t i = 0; i < n; ++i) append_be(out, p[i]);
   out += "\n";
   return out;
 }
