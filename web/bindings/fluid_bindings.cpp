@@ -3,8 +3,9 @@
 // embind bindings of the SPH module for the studio. A FluidWorld runs one fluid scene (Kinema's
 // "kinema-fluid" JSON, as kinema run reads it); positions, velocities, density and pressure come
 // back as Float32Array views over the fluid's own columns (capacity() floats each, the live
-// particles first), so the page draws them without copying. Ask for the views again after a load
-// or a step that changed the particle count, since other allocations can grow wasm memory.
+// particles first), so the page draws them without copying. Ask for the views again after every
+// step: the Z-order sort permutes the columns by swapping their buffers, and allocations can grow
+// wasm memory (which detaches old views).
 #include <emscripten/bind.h>
 #include <emscripten/val.h>
 

@@ -161,21 +161,29 @@ let columnViews: Float32Array[] = [];
 let container = new THREE.Box3();  // the first container box of the scene
 const colourRange = { lo: 0, hi: 1 };
 
-function bindColumns(): void {
+// The column views, asked for again whenever they are read: the fluid's Z-order sort permutes its
+// columns by swapping buffers (every column moves), and wasm memory growth detaches old views.
+function refreshViews(): Float32Array[] {
   columnViews = columns.map((name) => world.column(name)!);
-  columns.forEach((name, i) => {
-    const a = new THREE.InstancedBufferAttribute(columnViews[i], 1);
+  return columnViews;
+}
+
+// After a load: one instance attribute per column, sized to the fluid's capacity.
+function bindColumns(): void {
+  refreshViews().forEach((view, i) => {
+    const a = new THREE.InstancedBufferAttribute(view, 1);
     a.setUsage(THREE.DynamicDrawUsage);
-    sphereGeometry.setAttribute(name, a);
+    sphereGeometry.setAttribute(columns[i], a);
   });
 }
 
 function upload(): void {
   const n = world.size();
-  // The views go stale when wasm memory grows, and the live range changes as inlets pour.
-  if (columnViews.length === 0 || columnViews[0].length === 0 || columnViews[0].buffer.byteLength === 0) bindColumns();
-  columns.forEach((name) => {
-    const a = sphereGeometry.getAttribute(name) as THREE.InstancedBufferAttribute;
+  // Each attribute reads its column's current view (the same length, so three.js updates the
+  // buffer it has rather than making a new one), the live range only.
+  refreshViews().forEach((view, i) => {
+    const a = sphereGeometry.getAttribute(columns[i]) as THREE.InstancedBufferAttribute;
+    a.array = view;
     a.clearUpdateRanges();
     a.addUpdateRange(0, n);
     a.needsUpdate = true;
@@ -316,7 +324,7 @@ const applied = new THREE.Vector3();  // where it was at the last step
 const pointerVelocity = new THREE.Vector3();
 // The particle nearest the camera among those within a push radius of the ray.
 function pick(ray: THREE.Ray): THREE.Vector3 | null {
-  const [px, py, pz] = [columnViews[0], columnViews[1], columnViews[2]];
+  const [px, py, pz] = refreshViews();
   const p = new THREE.Vector3();
   let best: THREE.Vector3 | null = null;
   let bestDepth = Infinity;
@@ -427,6 +435,8 @@ interface Hooks {
   container(): [number[], number[]];
   /** Particle i's position on the page, in CSS pixels. */
   screenOf(i: number): [number, number];
+  /** Whether the spheres' instance data (as last uploaded) are the fluid's columns now. */
+  drawnMatchesWorld(): boolean;
 }
 (window as unknown as { __studio: Hooks }).__studio = {
   ready: true,
@@ -457,5 +467,16 @@ interface Hooks {
   pointer: () => ({ pushing, velocity: pointerVelocity.toArray(), at: target.toArray() }),
   stepMs: () => median(stepTimes),
   container: () => [container.min.toArray(), container.max.toArray()],
-  screenOf: (i) => pageOf(new THREE.Vector3(columnViews[0][i], columnViews[1][i], columnViews[2][i])),
+  screenOf(i) {
+    const [x, y, z] = refreshViews();
+    return pageOf(new THREE.Vector3(x[i], y[i], z[i]));
+  },
+  drawnMatchesWorld() {
+    const n = world.size();
+    return refreshViews().every((view, c) => {
+      const drawn = (sphereGeometry.getAttribute(columns[c]) as THREE.InstancedBufferAttribute).array as Float32Array;
+      for (let i = 0; i < n; i++) if (!Object.is(drawn[i], view[i])) return false;
+      return true;
+    });
+  },
 };

@@ -161,7 +161,8 @@ export interface FluidWorld extends EmbindObject {
   name(): string;
   /** The last step's numbers as JSON (FluidStats). */
   stats(): string;
-  /** 'position_x' .. 'velocity_z', 'density', 'pressure' as a view of capacity() floats; null for an unknown name. */
+  /** 'position_x' .. 'velocity_z', 'density', 'pressure' as a view of capacity() floats; null for an unknown name.
+   *  Valid until the next step (the fluid's sort swaps its columns' buffers): ask again after each. */
   column(name: string): Float32Array | null;
   /** The boundary particles as x, y, z triples, until the next load. */
   boundary(): Float32Array;

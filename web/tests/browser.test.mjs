@@ -485,11 +485,14 @@ test('every fluid scene runs with each solver, kernel and neighbour structure an
       window.__studio.show(n);
       const error = window.__studio.frames(20);
       window.__studio.render();
-      return { error, count: window.__studio.world.size(), drawn: window.__studio.drawCount() };
+      return { error, count: window.__studio.world.size(), drawn: window.__studio.drawCount(), same: window.__studio.drawnMatchesWorld() };
     }, name);
     assert.equal(r.error, '', name);
     assert.ok(r.count > 100, `${name}: ${r.count} particles`);
     assert.equal(r.drawn, r.count, `${name}: every particle is drawn`);
+    // Drawn where they are: the fluid's sort moves its columns' buffers, and stale views once drew
+    // other columns as positions (a scatter far outside the tank).
+    assert.equal(r.same, true, `${name}: the spheres are the fluid's particles`);
     const lit = await countPixels(page, 'bright');
     assert.ok(lit > 500, `${name}: ${lit} bright pixels`);
     await page.screenshot({ path: path.join(shots, `fluid-${name}.png`) });
