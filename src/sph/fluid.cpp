@@ -100,11 +100,13 @@ struct Fluid::State {
   std::vector<float> bx, by, bz, bvol;
   std::vector<float> bnu;  // each boundary particle's wall viscosity, m^2/s
   float max_wall_viscosity = 0.0F;
+  std::vector<float> badh;  // and its wall's adhesion (Akinci 2013)
+  float max_adhesion = 0.0F;
   HashedGrid boundary_grid;
   bool boundary_ready = false;
   std::vector<BoundaryMesh> meshes;
 
-  std::vector<float> ax, ay, az, factor, kappa, tx, ty, tz, gbx, gby, gbz, hbx, hby, hbz, cg_b, cg_r, cg_p, cg_q;
+  std::vector<float> ax, ay, az, factor, kappa, tx, ty, tz, gbx, gby, gbz, hbx, hby, hbz, cg_b, cg_r, cg_p, cg_q, snx, sny, snz;
   std::vector<std::uint8_t> active;
   std::vector<std::size_t> pair_start;  // DFSPH: where each particle's pairs begin in pgx, pgy, pgz
   std::vector<float> pgx, pgy, pgz;     // and each pair's kernel gradient, grad W_ij, by component
@@ -124,7 +126,7 @@ struct Fluid::State {
             store.column(Column::PositionZ).data(), static_cast<std::uint32_t>(store.size())};
   }
   void resize_scratch(std::size_t n) {
-    for (auto* v : {&ax, &ay, &az, &factor, &kappa, &tx, &ty, &tz, &gbx, &gby, &gbz, &hbx, &hby, &hbz, &cg_b, &cg_r, &cg_p, &cg_q}) v->resize(n);
+    for (auto* v : {&ax, &ay, &az, &factor, &kappa, &tx, &ty, &tz, &gbx, &gby, &gbz, &hbx, &hby, &hbz, &cg_b, &cg_r, &cg_p, &cg_q, &snx, &sny, &snz}) v->resize(n);
     active.resize(n);
   }
   template <class Fn>
@@ -270,6 +272,7 @@ Result<Fluid> Fluid::create(const FluidDesc& d) {
   if (!in(d.viscosity, 0.0F, 10.0F)) return fail("viscosity: expected 0 .. 10 m^2/s, found " + to_text(d.viscosity));
   if (!in(d.mueller_viscosity, 0.0F, 1.0e4F)) return fail("muellerViscosity: expected 0 .. 1e4 Pa s, found " + to_text(d.mueller_viscosity));
   if (!in(d.xsph, 0.0F, 1.0F)) return fail("xsph: expected 0 .. 1, found " + to_text(d.xsph));
+  if (!in(d.surface_tension, 0.0F, 100.0F)) return fail("surfaceTension: expected 0 .. 100, found " + to_text(d.surface_tension));
   if (!in(d.mueller_stiffness, 1.0e-3F, 1.0e8F)) return fail("muellerStiffness: expected > 0, found " + to_text(d.mueller_stiffness));
   if (!in(d.tait_stiffness, 1.0e-3F, 1.0e10F)) return fail("taitStiffness: expected > 0, found " + to_text(d.tait_stiffness));
   if (!in(d.max_density_error, 1.0e-6F, 0.5F)) return fail("maxDensityError: expected 1e-6 .. 0.5, found " + to_text(d.max_density_error));
@@ -322,6 +325,7 @@ Status Fluid::add_boundary(const TriangleMesh& mesh, const BoundaryDesc& desc) {
   if (!in(desc.friction, 0.0F, 1.0F)) return fail("friction: expected 0 .. 1, found " + to_text(desc.friction));
   if (!in(desc.spacing, 0.25F, 2.0F)) return fail("spacing: expected 0.25 .. 2 rest spacings, found " + to_text(desc.spacing));
   if (!in(desc.viscosity, 0.0F, 10.0F)) return fail("viscosity: expected 0 .. 10 m^2/s, found " + to_text(desc.viscosity));
+  if (!in(desc.adhesion, 0.0F, 100.0F)) return fail("adhesion: expected 0 .. 100, found " + to_text(desc.adhesion));
   const float spacing = desc.spacing * s_->spacing;
   if (mesh.area() / (static_cast<double>(spacing) * spacing) > 2.0e7) {
     return fail("the mesh's area (" + to_text(mesh.area()) + " m^2) needs over 2e7 boundary particles at this spacing");
@@ -346,9 +350,11 @@ Status Fluid::add_boundary(const TriangleMesh& mesh, const BoundaryDesc& desc) {
       s_->bz.push_back(points[i].z);
       s_->bvol.push_back(areas[i] * spacing);
       s_->bnu.push_back(desc.viscosity);
+      s_->badh.push_back(desc.adhesion);
     }
   }
   s_->max_wall_viscosity = std::max(s_->max_wall_viscosity, desc.viscosity);
+  s_->max_adhesion = std::max(s_->max_adhesion, desc.adhesion);
   s_->meshes.push_back({std::move(*grid), desc});
   s_->boundary_ready = false;
   return {};
@@ -904,10 +910,53 @@ Status Fluid::State::run_step(const K& k) {
   // The drag's relaxation, explicit: at most 1 / max_dt (it cannot overshoot the target velocity).
   const float prate = std::min(push_rate, 1.0F / d.max_dt);
   const glm::vec3 pv = push_velocity;
+  // Surface tension (Akinci, Akinci and Teschner 2013): the surface normals n_i = h sum_j V_j grad W_ij
+  // (V_j = m / rho_j; about 0 inside the fluid, pointing out of it at the surface), then per pair the
+  // cohesion and the curvature force, each symmetric, scaled by K_ij (stronger where the
+  // neighbourhood is thin, at the surface).
+  const float gamma = d.surface_tension;
+  const bool tension = gamma > 0.0F;
+  const AkinciCohesion cohesion(h);
+  if (tension) {
+    each([&](std::size_t, std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i) {
+        glm::vec3 nrm(0.0F);
+        for (const std::uint32_t j : fluid_nb.of(static_cast<std::uint32_t>(i))) nrm += (mass / rho[j]) * k.grad(rij(i, j));
+        snx[i] = h * nrm.x;
+        sny[i] = h * nrm.y;
+        snz[i] = h * nrm.z;
+      }
+    });
+  }
+  const bool adhesion = has_boundary && max_adhesion > 0.0F;
+  const AkinciAdhesion adhesion_kernel(h);
+  const float* BADH = badh.data();
   each([&](std::size_t, std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) {
       glm::vec3 a = g - (mueller ? 0.5F : 1.0F) * glm::vec3(hbx[i], hby[i], hbz[i]);
       const glm::vec3 vi = vel(i);
+      if (tension) {
+        const glm::vec3 ni(snx[i], sny[i], snz[i]);
+        glm::vec3 f(0.0F);
+        for (const std::uint32_t j : fluid_nb.of(static_cast<std::uint32_t>(i))) {
+          const glm::vec3 x = rij(i, j);
+          const float len = glm::length(x);
+          glm::vec3 fij = ni - glm::vec3(snx[j], sny[j], snz[j]);
+          if (len > 1.0e-6F * h) fij += (mass * cohesion.c(len) / len) * x;
+          f += (2.0F * rho0 / (rho[i] + rho[j])) * fij;
+        }
+        a -= gamma * f;
+      }
+      if (adhesion) {
+        // Akinci 2013, eq. 6: towards the walls' boundary particles, each of mass rho0 V_b.
+        glm::vec3 f(0.0F);
+        for (const std::uint32_t j : boundary_nb.of(static_cast<std::uint32_t>(i))) {
+          const glm::vec3 x = rib(i, j);
+          const float len = glm::length(x);
+          if (len > 1.0e-6F * h) f += (BADH[j] * rho0 * BV[j] * adhesion_kernel.a(len) / len) * x;
+        }
+        a -= f;
+      }
       if (mueller) {
         // mu sum_j m_j (v_j - v_i) / rho_j lap W_visc, divided by rho_i.
         glm::vec3 f(0.0F);

@@ -42,6 +42,7 @@ constexpr NumberField kNumbers[] = {
     {"viscosity", &FluidDesc::viscosity},
     {"muellerViscosity", &FluidDesc::mueller_viscosity},
     {"xsph", &FluidDesc::xsph},
+    {"surfaceTension", &FluidDesc::surface_tension},
     {"muellerStiffness", &FluidDesc::mueller_stiffness},
     {"taitStiffness", &FluidDesc::tait_stiffness},
     {"maxDensityError", &FluidDesc::max_density_error},
@@ -54,7 +55,7 @@ constexpr NumberField kNumbers[] = {
 
 Status fluid_desc(const json& j, const std::string& path, FluidDesc& d) {
   if (!j.is_object()) return wrong(path, "an object", j);
-  KINEMA_TRY(known(j, path, {"particleRadius", "supportFactor", "restDensity", "viscosity", "muellerViscosity", "xsph",
+  KINEMA_TRY(known(j, path, {"particleRadius", "supportFactor", "restDensity", "viscosity", "muellerViscosity", "xsph", "surfaceTension",
                              "muellerStiffness", "taitStiffness", "maxDensityError", "maxDivergenceError", "cfl", "minDt", "maxDt",
                              "maxSpeed", "solver", "kernel", "neighbourSearch", "linearSolver", "gravity", "minIterations",
                              "maxIterations", "divergenceSolve", "warmStart", "threads", "capacity"}));
@@ -86,7 +87,7 @@ Status fluid_desc(const json& j, const std::string& path, FluidDesc& d) {
 
 Status boundary(const json& j, const std::string& path, const std::string& base, FluidBoundary& b) {
   if (!j.is_object()) return wrong(path, "an object", j);
-  KINEMA_TRY(known(j, path, {"box", "mesh", "container", "restitution", "friction", "spacing", "viscosity"}));
+  KINEMA_TRY(known(j, path, {"box", "mesh", "container", "restitution", "friction", "spacing", "viscosity", "adhesion"}));
   if (j.contains("box") == j.contains("mesh")) return fail(path + ": expected one of \"box\" ({\"min\", \"max\"}) or \"mesh\"");
   if (j.contains("box")) {
     const json& box = j["box"];
@@ -107,6 +108,7 @@ Status boundary(const json& j, const std::string& path, const std::string& base,
   if (j.contains("friction")) KINEMA_TRY(number(j["friction"], path + ".friction", b.desc.friction));
   if (j.contains("spacing")) KINEMA_TRY(number(j["spacing"], path + ".spacing", b.desc.spacing));
   if (j.contains("viscosity")) KINEMA_TRY(number(j["viscosity"], path + ".viscosity", b.desc.viscosity));
+  if (j.contains("adhesion")) KINEMA_TRY(number(j["adhesion"], path + ".adhesion", b.desc.adhesion));
   return {};
 }
 

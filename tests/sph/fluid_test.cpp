@@ -3,8 +3,10 @@
 // The fluid world: a column at rest holds rest density and hydrostatic pressure; every solver keeps a
 // collapsing column inside its tank; runs are the same bits on one and two threads; blow-ups stop
 // with the step and the particle; fluid inside an obstacle is left out; boundaries are sampled evenly.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -253,6 +255,86 @@ TEST(InsideMesh, TellsInsideFromOutsideOfABox) {
   EXPECT_TRUE(inside_mesh(box, glm::vec3(0.99F, -0.99F, 0.5F)));
   EXPECT_FALSE(inside_mesh(box, glm::vec3(1.01F, 0.0F, 0.0F)));
   EXPECT_FALSE(inside_mesh(box, glm::vec3(5.0F, 5.0F, 5.0F)));
+}
+
+// Zero gravity, a cube of water: surface tension pulls it round (its corners in towards the sphere
+// of the same volume), and momentum is kept (every pair's force is equal and opposite).
+struct Shape {
+  float max_distance = 0.0F;  // the farthest particle from the centre of mass, m
+  glm::vec3 momentum{0.0F};   // sum of the velocities, m/s
+  glm::vec3 centre{0.0F};
+};
+Shape shape_of(const Fluid& f) {
+  const auto& s = f.store();
+  const auto x = s.column(Column::PositionX), y = s.column(Column::PositionY), z = s.column(Column::PositionZ);
+  const auto vx = s.column(Column::VelocityX), vy = s.column(Column::VelocityY), vz = s.column(Column::VelocityZ);
+  Shape out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    out.centre += glm::vec3(x[i], y[i], z[i]);
+    out.momentum += glm::vec3(vx[i], vy[i], vz[i]);
+  }
+  out.centre /= static_cast<float>(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) out.max_distance = std::max(out.max_distance, glm::length(glm::vec3(x[i], y[i], z[i]) - out.centre));
+  return out;
+}
+
+TEST(Fluid, SurfaceTensionPullsAFloatingCubeRound) {
+  const float a = 0.024F;  // 12 particles of radius 1 mm a side: a^3 of water
+  // The sphere of the same volume, to its outermost particles' centres (a radius in from its surface).
+  const float sphere = a * std::cbrt(3.0F / (4.0F * std::numbers::pi_v<float>)) - 0.001F;
+  const float cube = std::sqrt(3.0F) * (a - 0.002F) / 2.0F;  // the lattice's corner particles
+  for (const float gamma : {0.0F, 1.0F}) {
+    SCOPED_TRACE(gamma);
+    FluidDesc d;
+    d.particle_radius = 0.001F;
+    d.gravity = glm::vec3(0.0F);
+    d.surface_tension = gamma;
+    d.viscosity = 1.0e-5F;
+    auto f = Fluid::create(d);
+    ASSERT_TRUE(f.has_value()) << f.error().message;
+    ASSERT_TRUE(f->add_block(glm::vec3(0.0F), glm::vec3(a)).has_value());
+    const Shape start = shape_of(*f);
+    EXPECT_NEAR(start.max_distance, cube, 1.0e-5F);
+    for (int k = 0; k < 20; ++k) {
+      ASSERT_TRUE(f->advance(0.01).has_value());
+      const Shape now = shape_of(*f);
+      if (gamma == 0.0F) {
+        EXPECT_NEAR(now.max_distance, cube, 0.002F * a);  // nothing pulls: the cube keeps its corners
+      } else if (k >= 9) {
+        // From 0.1 s on, round: within 6% of the sphere (it still rings a little), far from the cube.
+        EXPECT_NEAR(now.max_distance / sphere, 1.0F, 0.06F) << "t = " << f->stats().time;
+      }
+      // Every pair's force is equal and opposite: the centre of mass stays where it was.
+      EXPECT_LT(glm::length(now.centre - start.centre), 1.0e-4F * a);
+    }
+  }
+}
+
+// Adhesion wets a wall (Akinci 2013's hydrophilic and hydrophobic walls): a cube of water dropped on
+// a floor with surface tension beads up without it and spreads over the whole floor with it.
+TEST(Fluid, AdhesionSpreadsADropOverTheFloor) {
+  float spread[2] = {};
+  for (const int wet : {0, 1}) {
+    FluidDesc d;
+    d.particle_radius = 0.001F;
+    d.surface_tension = 1.0F;
+    auto f = Fluid::create(d);
+    ASSERT_TRUE(f.has_value());
+    BoundaryDesc tank;
+    tank.container = true;
+    tank.adhesion = wet != 0 ? 10.0F : 0.0F;
+    ASSERT_TRUE(f->add_boundary(box_mesh(glm::vec3(0.0F), glm::vec3(0.04F, 0.02F, 0.04F)), tank).has_value());
+    ASSERT_TRUE(f->add_block(glm::vec3(0.012F, 0.0F, 0.012F), glm::vec3(0.028F, 0.016F, 0.028F)).has_value());
+    ASSERT_TRUE(f->advance(0.5).has_value());
+    const Shape sh = shape_of(*f);
+    const auto& s = f->store();
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      spread[wet] = std::max(spread[wet], std::hypot(s.column(Column::PositionX)[i] - sh.centre.x, s.column(Column::PositionZ)[i] - sh.centre.z));
+    }
+  }
+  // The floor's half-diagonal is 28 mm; the cube's footprint 11 mm.
+  EXPECT_LT(spread[0], 0.022F);
+  EXPECT_GT(spread[1], 0.026F);
 }
 
 }  // namespace

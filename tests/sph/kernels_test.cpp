@@ -157,5 +157,37 @@ TEST(Kernels, SumToOneAndTheirGradientsToZeroOnALattice) {
   expect_lattice_sums(Mueller2003Kernel(3.0F * s), s, 0.01);
 }
 
+TEST(Kernels, AkinciCohesionAndAdhesionFollowTheirPaper) {
+  // Akinci, Akinci and Teschner 2013, eqs. 2 and 7, at h = 4 cm.
+  const double h = 0.04;
+  const AkinciCohesion c(static_cast<float>(h));
+  const double coef = 32.0 / (std::numbers::pi * std::pow(h, 9.0));
+  // Repelling at the centre, 32 / (pi h^9) (-h^6 / 64) = -1 / (2 pi h^3); zero at the support.
+  EXPECT_NEAR(c.c(0.0F), -1.0 / (2.0 * std::numbers::pi * h * h * h), 1e-5 * std::abs(c.c(0.0F)));
+  EXPECT_EQ(c.c(static_cast<float>(h)), 0.0F);
+  // Both pieces give h^6 / 64 at h / 2: continuous.
+  const double mid = coef * std::pow(h, 6.0) / 64.0;
+  EXPECT_NEAR(c.c(static_cast<float>(0.5 * h) * (1.0F - 1e-6F)), mid, 1e-4 * mid);
+  EXPECT_NEAR(c.c(static_cast<float>(0.5 * h) * (1.0F + 1e-6F)), mid, 1e-4 * mid);
+  // The outer piece, (h - r)^3 r^3, at 0.75 h; the inner one changes sign where 2 (1 - q)^3 q^3 = 1/64,
+  // q = (1 - sqrt(1 - 4 / 128^(1/3))) / 2 = 0.27290.
+  const double r = 0.75 * h;
+  EXPECT_NEAR(c.c(static_cast<float>(r)), coef * std::pow(h - r, 3.0) * std::pow(r, 3.0), 1e-5 * mid);
+  const double root = 0.5 * (1.0 - std::sqrt(1.0 - 4.0 / std::cbrt(128.0))) * h;
+  EXPECT_LT(c.c(static_cast<float>(root * 0.999)), 0.0F);
+  EXPECT_GT(c.c(static_cast<float>(root * 1.001)), 0.0F);
+
+  // Adhesion: 0.007 / h^3.25 (-4 r^2 / h + 6 r - 2 h)^(1/4) on (h/2, h]: zero at both ends, its peak
+  // 0.007 / h^3.25 (h / 4)^(1/4) at 3h / 4, nothing inside h / 2.
+  const AkinciAdhesion a(static_cast<float>(h));
+  const double peak = 0.007 / std::pow(h, 3.25) * std::pow(0.25 * h, 0.25);
+  EXPECT_NEAR(a.a(static_cast<float>(0.75 * h)), peak, 1e-5 * peak);
+  EXPECT_EQ(a.a(static_cast<float>(0.4 * h)), 0.0F);
+  EXPECT_EQ(a.a(static_cast<float>(h)), 0.0F);
+  // At 0.6 h: -4 (0.36) h + 3.6 h - 2 h = 0.16 h.
+  EXPECT_NEAR(a.a(static_cast<float>(0.6 * h)), 0.007 / std::pow(h, 3.25) * std::pow(0.16 * h, 0.25), 1e-5 * peak);
+  EXPECT_LT(a.a(static_cast<float>(0.6 * h)), a.a(static_cast<float>(0.7 * h)));
+}
+
 }  // namespace
 }  // namespace kinema::sph

@@ -16,7 +16,7 @@ namespace {
 using particles::Column;
 
 TEST(FluidScene, EveryShippedSceneBuildsWithItsFluidInPlace) {
-  for (const char* name : {"fluid-dam-break", "fluid-double-dam-break", "fluid-drop-into-pool", "fluid-pour-over-obstacle"}) {
+  for (const char* name : {"fluid-dam-break", "fluid-double-dam-break", "fluid-drop-into-pool", "fluid-pour-over-obstacle", "fluid-droplet"}) {
     auto scene = read_fluid_scene_file(std::string(KINEMA_SOURCE_DIR "/scenes/") + name + ".json");
     ASSERT_TRUE(scene.has_value()) << name << ": " << scene.error().message;
     auto run = FluidRun::create(*scene);
@@ -39,7 +39,7 @@ TEST(FluidScene, NoParticleLeavesItsTankOrEntersTheObstacle) {
   // The first frames of every shipped scene (the columns have started to fall and spread, the pour
   // has reached the sphere): every particle inside the tank, none inside the sphere. The whole runs
   // are checked by the validation program (docs/sph.md).
-  for (const char* name : {"fluid-dam-break", "fluid-double-dam-break", "fluid-drop-into-pool", "fluid-pour-over-obstacle"}) {
+  for (const char* name : {"fluid-dam-break", "fluid-double-dam-break", "fluid-drop-into-pool", "fluid-pour-over-obstacle", "fluid-droplet"}) {
     auto scene = read_fluid_scene_file(std::string(KINEMA_SOURCE_DIR "/scenes/") + name + ".json");
     ASSERT_TRUE(scene.has_value());
     const bool pour = std::string(name) == "fluid-pour-over-obstacle";
@@ -159,6 +159,14 @@ TEST(FluidScene, NamesTheBadFieldByItsPath) {
   auto run = FluidRun::create(*scene);
   ASSERT_FALSE(run.has_value());
   EXPECT_EQ(run.error().message, "fluid: cfl: expected 0.01 .. 1, found 3");
+  // Surface tension and adhesion are read (and refused out of range, by name).
+  scene = fluid_scene_from_json_text(head + R"("fluid": {"surfaceTension": -1}, "boundaries": [{"box": {"min": [0, 0, 0], "max": [1, 1, 1]}, "container": true, "adhesion": 2}], )" + block + "}");
+  ASSERT_TRUE(scene.has_value());
+  EXPECT_EQ(scene->fluid.surface_tension, -1.0F);
+  EXPECT_EQ(scene->boundaries.at(0).desc.adhesion, 2.0F);
+  run = FluidRun::create(*scene);
+  ASSERT_FALSE(run.has_value());
+  EXPECT_EQ(run.error().message, "fluid: surfaceTension: expected 0 .. 100, found -1");
 }
 
 float float_at(const std::string& bytes, std::size_t offset, bool big) {

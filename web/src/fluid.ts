@@ -17,6 +17,7 @@ import damBreak from '../../scenes/fluid-dam-break.json?raw';
 import doubleDamBreak from '../../scenes/fluid-double-dam-break.json?raw';
 import dropIntoPool from '../../scenes/fluid-drop-into-pool.json?raw';
 import pourOverObstacle from '../../scenes/fluid-pour-over-obstacle.json?raw';
+import droplet from '../../scenes/fluid-droplet.json?raw';
 import icosphereUrl from '../../scenes/meshes/icosphere.ply?url';
 import './style.css';
 import { loadEngine } from './engine';
@@ -33,6 +34,7 @@ const scenes: Record<string, string> = {
   'double-dam-break': doubleDamBreak,
   'drop-into-pool': dropIntoPool,
   'pour-over-obstacle': pourOverObstacle,
+  droplet,
 };
 // The scenes' mesh files, read here (the engine in the page has no file system) and put inline.
 const meshFiles: Record<string, string> = { 'meshes/icosphere.ply': icosphereUrl };
@@ -62,6 +64,7 @@ const studioDefaults: Record<string, Json> = {
   'double-dam-break': { particleRadius: 0.0037 },
   'drop-into-pool': { particleRadius: 0.0045 },
   'pour-over-obstacle': { particleRadius: 0.004, capacity: 20000 },
+  droplet: {},
 };
 let edit: Json = sceneForStudio(state.scene);
 
@@ -77,6 +80,7 @@ function sceneForStudio(name: string): Json {
   fluid.neighbourSearch ??= 'grid';
   fluid.viscosity ??= 1e-6;
   fluid.xsph ??= 0;
+  fluid.surfaceTension ??= 0;
   fluid.maxDensityError ??= 0.001;
   fluid.cfl ??= 0.4;
   fluid.maxDt ??= 0.005;
@@ -298,14 +302,17 @@ function buildPanel(): void {
   f.add(fluid, 'linearSolver', { 'conjugate gradients': 'cg', 'Jacobi (the paper)': 'jacobi' }).name('DFSPH linear solver').onChange(rebuild);
   f.add(fluid, 'kernel', { 'cubic spline': 'cubic', 'Wendland C2': 'wendland', 'Mueller 2003 (poly6, spiky)': 'mueller2003' }).name('kernel').onChange(rebuild);
   f.add(fluid, 'neighbourSearch', { 'hashed grid': 'grid', 'KD-tree (nanoflann)': 'kdtree', octree: 'octree' }).name('neighbours').onChange(rebuild);
-  f.add(fluid, 'particleRadius', 0.002, 0.01, 0.00025).name('particle radius (m)').onFinishChange(rebuild);
+  f.add(fluid, 'particleRadius', 0.0005, 0.01, 0.00025).name('particle radius (m)').onFinishChange(rebuild);
   f.add(fluid, 'maxDensityError', 0.0001, 0.01, 0.0001).name('density error').onFinishChange(rebuild);
   f.add(fluid, 'viscosity', 0, 0.01, 1e-6).name('viscosity ν (m²/s)').onFinishChange(rebuild);
   f.add(fluid, 'xsph', 0, 0.5, 0.01).name('XSPH').onFinishChange(rebuild);
+  f.add(fluid, 'surfaceTension', 0, 5, 0.05).name('surface tension γ (Akinci)').onFinishChange(rebuild);
   const walls = (edit.boundaries ?? []) as Json[];
   if (walls.length > 0) {
     walls[0].viscosity ??= 0;
     f.add(walls[0], 'viscosity', 0, 0.01, 1e-6).name('tank wall ν (no-slip)').onFinishChange(rebuild);
+    walls[0].adhesion ??= 0;
+    f.add(walls[0], 'adhesion', 0, 50, 0.5).name('tank adhesion β (wetting)').onFinishChange(rebuild);
   }
   f.add(fluid, 'cfl', 0.05, 0.8, 0.05).name('CFL number').onFinishChange(rebuild);
   f.add(fluid, 'maxDt', 0.0005, 0.01, 0.0005).name('max time step (s)').onFinishChange(rebuild);

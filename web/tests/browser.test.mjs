@@ -516,6 +516,36 @@ test('every fluid scene runs with each solver, kernel and neighbour structure an
   await page.close();
 });
 
+test('the droplet beads up with the panel\'s surface tension and spreads into a puddle without it', async () => {
+  const { page, problems } = await open('fluid.html?autoplay=0&scene=droplet');
+  const shapes = [];
+  for (const gamma of [5, 0]) {
+    const r = await page.evaluate(`(() => {
+      const fluidState = ${fluidState.toString()};
+      window.__studio.edit().fluid.surfaceTension = ${gamma};
+      window.__studio.restart();
+      let error = '';
+      while (!error && JSON.parse(window.__studio.world.stats()).time < 0.3) error = window.__studio.step(10);
+      return { error, t: window.__studio.world.stats(), ...fluidState() };
+    })()`);
+    assert.equal(r.error, '');
+    assert.equal(r.n, 1728);  // the scene's 24 mm cube on a 2 mm lattice
+    const width = Math.max(...r.x) - Math.min(...r.x);
+    const height = Math.max(...r.y) - Math.min(...r.y);
+    const meanY = r.y.reduce((a, b) => a + b, 0) / r.n;
+    shapes.push({ gamma, width, height, meanY, t: JSON.parse(r.t).time });
+    if (gamma > 0) await page.screenshot({ path: path.join(shots, 'fluid-droplet.png') });
+  }
+  // 0.3 s on (it lands at 0.05 s): held together, a drop about 41 mm across with its mean height at
+  // 6 mm; without surface tension a puddle from wall to wall, its mean height at 3 mm.
+  const [drop, puddle] = shapes;
+  assert.ok(drop.width < 0.045, `the drop stays off the 60 mm tank's walls: ${JSON.stringify(shapes)}`);
+  assert.ok(puddle.width > 0.057, `the puddle reaches them: ${JSON.stringify(shapes)}`);
+  assert.ok(drop.meanY > 1.5 * puddle.meanY, `the drop stands higher: ${JSON.stringify(shapes)}`);
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
 test('pressing on the water and dragging moves it along with the pointer', async () => {
   const { page, problems } = await open('fluid.html?autoplay=0&scene=drop-into-pool&radius=0.008');
   // The same 12 steps twice, from the same start: once left alone, once dragged to the right from

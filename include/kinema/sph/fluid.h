@@ -74,6 +74,13 @@ struct FluidDesc {
   /// XSPH velocity smoothing (Monaghan 1989), 0 .. 1: each particle's velocity moves this fraction
   /// of the way to its neighbourhood's kernel-weighted mean every step.
   float xsph = 0.0F;
+  /// Surface tension gamma of Akinci, Akinci and Teschner 2013 (cohesion plus curvature, both pairwise
+  /// and symmetric, so momentum is kept), in their units: particle i accelerates by
+  /// -gamma sum_j K_ij (m_j C(|x_ij|) x_ij / |x_ij| + n_i - n_j), K_ij = 2 rho0 / (rho_i + rho_j), n the
+  /// surface normal h sum_j m_j / rho_j grad W_ij. 0 (none) .. 100; about 0.1-2 pulls water drops round at
+  /// millimetre radii (the force grows as the particles shrink: Akinci's gamma is not the physical
+  /// surface tension in N/m).
+  float surface_tension = 0.0F;
   /// WcsphMuller2003's gas constant k (p = k (rho - rho0)), m^2/s^2; > 0.
   float mueller_stiffness = 1000.0F;
   /// WcsphBecker2007's stiffness B (p = B ((rho / rho0)^7 - 1)), Pa; > 0.
@@ -120,6 +127,9 @@ struct BoundaryDesc {
   /// Kinematic viscosity between the fluid and this wall, m^2/s (no-slip, Monaghan's form against
   /// boundary particles at rest); 0: the wall is free-slip.
   float viscosity = 0.0F;
+  /// Adhesion beta of Akinci 2013 (eq. 6): fluid within h of the wall is drawn towards its boundary
+  /// particles, -beta sum_b rho0 V_b A(|x_ib|) x_ib / |x_ib|; 0 (none) .. 100.
+  float adhesion = 0.0F;
 };
 
 /// What a step did, for the summary and the studio.

@@ -12,6 +12,7 @@
 //   (positive everywhere inside the support).
 // Monaghan 1992 / SPlisHSPlasH's convention: the cubic spline with support h (q = r / h).
 // Wendland 1995: the C2 quintic, smoother and free of the pairing instability at large h.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -158,6 +159,33 @@ struct WendlandQuinticC2 {
     if (r2 >= h2) return glm::vec3(0.0F);
     const float d = 1.0F - std::sqrt(r2) * inv_h;
     return (grad_coef * d * d * d) * r;
+  }
+};
+
+/// Akinci, Akinci and Teschner 2013 ("Versatile surface tension and adhesion for SPH fluids"), eq. 2:
+/// the cohesion spline C(r) = 32 / (pi h^9) * ((h - r)^3 r^3, h/2 < r <= h; 2 (h - r)^3 r^3 - h^6 / 64,
+/// 0 < r <= h/2), 1/m^3. Attracting (> 0) beyond 0.272 h, repelling nearer (C(0) = -1 / (2 pi h^3)),
+/// so particles pulled together keep their distance. Not normalised (it scales a force).
+struct AkinciCohesion {
+  float h, coef, h6_64;
+  explicit AkinciCohesion(float support)
+      : h(support), coef(static_cast<float>(32.0 / (std::numbers::pi * Poly6::pow9(support)))), h6_64(static_cast<float>(std::pow(support, 6.0) / 64.0)) {}
+  [[nodiscard]] float c(float r) const noexcept {
+    if (r >= h || r < 0.0F) return 0.0F;
+    const float d = h - r;
+    const float t = d * d * d * r * r * r;
+    return coef * (2.0F * r > h ? t : 2.0F * t - h6_64);
+  }
+};
+
+/// Akinci 2013, eq. 7: the adhesion kernel A(r) = 0.007 / h^3.25 (-4 r^2 / h + 6 r - 2 h)^(1/4) for
+/// h/2 < r <= h, else 0 (peak at 3h/4), 1/m^3: fluid drawn towards a wall's boundary particles.
+struct AkinciAdhesion {
+  float h, coef;
+  explicit AkinciAdhesion(float support) : h(support), coef(static_cast<float>(0.007 / std::pow(support, 3.25))) {}
+  [[nodiscard]] float a(float r) const noexcept {
+    if (r >= h || 2.0F * r <= h) return 0.0F;
+    return coef * std::sqrt(std::sqrt(std::max(0.0F, -4.0F * r * r / h + 6.0F * r - 2.0F * h)));
   }
 };
 
