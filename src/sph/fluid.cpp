@@ -116,8 +116,6 @@ struct Fluid::State {
   float push_radius = 0.0F, push_strength = 0.0F;
   glm::vec3 push_velocity{0.0F};  // the velocity the pushed particles are dragged towards, m/s
   float push_rate = 0.0F;         // and how fast, 1/s
-  float step_cap = std::numeric_limits<float>::infinity();  // advance()'s bound on the next step, s
-  float free_dt = 0.0F;  // the last step's CFL length before step_cap, s (advance()'s estimate)
   double step_left = std::numeric_limits<double>::infinity();  // advance()'s time left to its end, s
 
   TaskSystem* pool() const { return tasks.get(); }
@@ -443,7 +441,8 @@ float Fluid::State::time_step(float sound_speed) {
   const float* vx = store.column(Column::VelocityX).data();
   const float* vy = store.column(Column::VelocityY).data();
   const float* vz = store.column(Column::VelocityZ).data();
-  const float ahead = std::min(d.max_dt, step_cap);  // the velocities a step from now, at most
+  // The velocities a step from now, at most.
+  const float ahead = static_cast<float>(std::min(static_cast<double>(d.max_dt), step_left));
   const double vmax2 = max([&](std::size_t b, std::size_t e) {
     double m = 0.0;
     for (std::size_t i = b; i < e; ++i) {
@@ -459,17 +458,18 @@ float Fluid::State::time_step(float sound_speed) {
   // The explicit viscosity's own limit, dt <= 0.125 l^2 / nu with the smoothing length l = h / 2.
   const float nu = std::max(d.solver == Solver::WcsphMuller2003 ? d.mueller_viscosity / d.rest_density : d.viscosity, max_wall_viscosity);
   if (nu > 0.0F) free = std::min(free, 0.125F * 0.25F * h * h / nu);
-  free_dt = std::max(free, d.min_dt);
-  float dt = std::min(std::max(free, d.min_dt), step_cap);
-  // Landing on advance()'s end: never a sliver. A step much shorter than the CFL length is a hazard
-  // for DFSPH, whose density solve corrects the whole density error within the step (a velocity of
-  // error x h / dt: a 3 us step at a frame's end set a dam break's particles moving at 150 m/s).
+  float dt = std::max(free, d.min_dt);
+  // Landing on advance()'s end exactly, and never by a sliver: a step much shorter than the CFL length
+  // is a hazard for DFSPH, whose density solve corrects the whole density error within the step (a
+  // velocity of error x h / dt: a 3 us step at a frame's end set a dam break's particles moving at
+  // 150 m/s). Where a full step would leave less than half a step, what is left is taken in two
+  // halves; so every step is at least half the CFL length (or the whole of a short advance()).
   if (std::isfinite(step_left)) {
     const auto left = static_cast<float>(step_left);
     if (dt >= left) {
       dt = left;
     } else if (left - dt < 0.5F * dt) {
-      dt = 0.5F * left;  // two steps of half what is left
+      dt = 0.5F * left;
     }
   }
   return dt;
@@ -1159,7 +1159,7 @@ Status Fluid::State::run_step(const K& k) {
 
 Status Fluid::step() {
   if (s_->store.size() == 0) {
-    const float dt = std::min(s_->d.max_dt, s_->step_cap);
+    const auto dt = static_cast<float>(std::min(static_cast<double>(s_->d.max_dt), s_->step_left));
     s_->stats.time += dt;
     ++s_->stats.steps;
     s_->stats.dt = dt;
@@ -1171,18 +1171,9 @@ Status Fluid::step() {
 Status Fluid::advance(double seconds) {
   if (!(seconds > 0.0) || !std::isfinite(seconds)) return fail("advance: expected a time > 0 s, found " + to_text(seconds));
   const double end = s_->stats.time + seconds;
-  const float max_dt = s_->d.max_dt;
   while (s_->stats.time < end - 1.0e-9) {
-    // The steps left are spread evenly over the time left (by the last step's length), so the last
-    // one is not a sliver.
-    const double left = end - s_->stats.time;
-    const double guess = s_->free_dt > 0.0F ? std::min(s_->free_dt, max_dt) : max_dt;
-    const double n = std::ceil(left / guess - 1.0e-6);
-    const auto even = static_cast<float>(std::max(left / std::max(n, 1.0), static_cast<double>(s_->d.min_dt)));
-    s_->step_cap = std::min(std::min(even, max_dt), static_cast<float>(left) + 1.0e-7F);
-    s_->step_left = left;
+    s_->step_left = end - s_->stats.time;  // time_step lands on the end
     const Status ok = step();
-    s_->step_cap = std::numeric_limits<float>::infinity();
     s_->step_left = std::numeric_limits<double>::infinity();
     if (!ok) return ok;
   }

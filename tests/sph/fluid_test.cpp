@@ -67,27 +67,31 @@ TEST(Fluid, StartsAtRestDensityAgainstTheWalls) {
 }
 
 TEST(Fluid, AShallowColumnHoldsTheHydrostaticPressure) {
-  // 12 layers in a tank 10 particles square, DFSPH: after 0.5 s the pressure averaged over the bottom
-  // layer is rho0 g (H - r) (its particles' depth), within 5%, and the column has not compressed
-  // (its centre of mass where it started, at H / 2, within 1% of H). With a single Akinci layer and
-  // p_b = p_i alone at the walls the bottom pressure came out 1.5 rho0 g H.
+  // 12 layers in a tank 10 particles square, DFSPH: the pressure averaged over the bottom layer and
+  // over the steps from 0.4 s to 0.5 s is rho0 g (H - r) (its particles' depth), within 5%, and the
+  // column has not compressed (its centre of mass where it started, at H / 2, within 1% of H). With a
+  // single Akinci layer and p_b = p_i alone at the walls the bottom pressure came out 1.5 rho0 g H.
+  // (Over steps, not at one: a step's pressure includes its correction of the density error, which
+  // grows as 1 / dt^2, so a short step landing on a frame reads high.)
   FluidDesc d;
   d.particle_radius = 0.005F;
   d.threads = 2;
   const float s = 2.0F * d.particle_radius, width = 10.0F * s, height = 12.0F * s;
   Fluid f = tank_with_column(d, {width, 2.0F * height, width}, {width, height, width});
-  ASSERT_TRUE(f.advance(0.5).has_value());
+  ASSERT_TRUE(f.advance(0.4).has_value());
   const auto& st = f.store();
   double bottom = 0.0, centre = 0.0;
   int count = 0;
-  for (std::size_t i = 0; i < st.size(); ++i) {
-    const float y = st.column(Column::PositionY)[i];
-    centre += y / static_cast<double>(st.size());
-    if (y < s) {
-      bottom += f.pressure()[i];
-      ++count;
+  while (f.stats().time < 0.5) {
+    ASSERT_TRUE(f.step().has_value());
+    for (std::size_t i = 0; i < st.size(); ++i) {
+      if (st.column(Column::PositionY)[i] < s) {
+        bottom += f.pressure()[i];
+        ++count;
+      }
     }
   }
+  for (std::size_t i = 0; i < st.size(); ++i) centre += st.column(Column::PositionY)[i] / static_cast<double>(st.size());
   ASSERT_GT(count, 80);
   const double expected = 1000.0 * 9.81 * (height - d.particle_radius);
   EXPECT_NEAR(bottom / count / expected, 1.0, 0.05);

@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "kinema/core/triangle_mesh.h"
+#include "store_view.h"
 #include "kinema/sph/scene.h"
 
 namespace kinema::web {
@@ -75,6 +76,9 @@ class FluidWorld {
   double fps() const { return scene_.fps; }
   double restDensity() const { return scene_.fluid.rest_density; }
   std::string name() const { return scene_.name; }
+  /// The last step's length and the simulated time, s (stats() without the JSON, for every frame).
+  double dt() const { return run_ ? run_->fluid().stats().dt : 0.0; }
+  double time() const { return run_ ? run_->fluid().stats().time : 0.0; }
   /// The last step's numbers as JSON: time, steps, dt, pressureIterations, divergenceIterations,
   /// densityError, maxSpeed, neighbours.
   std::string stats() const {
@@ -94,19 +98,7 @@ class FluidWorld {
   /// of capacity() floats, or null.
   emscripten::val column(const std::string& name) const {
     if (!run_) return emscripten::val::null();
-    const Fluid& f = run_->fluid();
-    const auto& st = f.store();
-    const float* data = nullptr;
-    if (name == "density") {
-      data = f.density().data();
-    } else if (name == "pressure") {
-      data = f.pressure().data();
-    } else {
-      const int index = st.find_column(name);
-      if (index < 0) return emscripten::val::null();
-      data = st.column_data(static_cast<std::size_t>(index));
-    }
-    return emscripten::val(emscripten::typed_memory_view(st.capacity(), data));
+    return store_column_view(run_->fluid().store(), name);  // density and pressure are store columns too
   }
   /// The boundary particles as x, y, z triples (a copy, for drawing the walls; valid until the next load).
   emscripten::val boundary() {
@@ -145,6 +137,8 @@ EMSCRIPTEN_BINDINGS(kinema_sph) {
       .function("fps", &FluidWorld::fps)
       .function("restDensity", &FluidWorld::restDensity)
       .function("name", &FluidWorld::name)
+      .function("dt", &FluidWorld::dt)
+      .function("time", &FluidWorld::time)
       .function("stats", &FluidWorld::stats)
       .function("column", &FluidWorld::column)
       .function("boundary", &FluidWorld::boundary);

@@ -14,6 +14,7 @@
 
 #include "kinema/particles/scene_json.h"
 #include "kinema/particles/system.h"
+#include "store_view.h"
 
 namespace kinema::web {
 namespace {
@@ -76,12 +77,7 @@ class ParticleWorld {
     return emscripten::val(emscripten::typed_memory_view(p.size(), p.data()));
   }
   /// A column by name ("position_x", "velocity_y", "color_r", "size", ...): a view of capacity() floats.
-  emscripten::val column(const std::string& name) const {
-    const int index = system_.store().find_column(name);
-    if (index < 0) return emscripten::val::null();
-    const float* data = system_.store().column_data(static_cast<std::size_t>(index));
-    return emscripten::val(emscripten::typed_memory_view(system_.store().capacity(), data));
-  }
+  emscripten::val column(const std::string& name) const { return store_column_view(system_.store(), name); }
 
  private:
   Scene scene_;

@@ -10,3 +10,13 @@ export function loadEngine(): Promise<KinemaModule> {
   engine ??= createKinema();
   return engine;
 }
+
+/** Calls `once` (an engine step that returns '' or a blow-up message) n times, stopping at the first
+ *  message, which it returns: the pages' test hooks step their worlds with it. */
+export function repeatSteps(n: number, once: () => string): string {
+  for (let i = 0; i < n; i++) {
+    const e = once();
+    if (e) return e;
+  }
+  return '';
+}

@@ -20,7 +20,7 @@ import pourOverObstacle from '../../scenes/fluid-pour-over-obstacle.json?raw';
 import droplet from '../../scenes/fluid-droplet.json?raw';
 import icosphereUrl from '../../scenes/meshes/icosphere.ply?url';
 import './style.css';
-import { loadEngine } from './engine';
+import { loadEngine, repeatSteps } from './engine';
 import { FrameHud } from './hud';
 import { createView3d } from './view3d';
 
@@ -350,7 +350,7 @@ function pick(ray: THREE.Ray): THREE.Vector3 | null {
 // Before each step: the push at the pointer, with its velocity since the last step.
 function applyPush(): void {
   if (!pushing) return;
-  const dt = (JSON.parse(world.stats()) as { dt: number }).dt || 0.005;
+  const dt = world.dt() || 0.005;
   pointerVelocity.copy(target).sub(applied).divideScalar(Math.max(dt, 1e-4)).clampLength(0, 2);
   applied.copy(target);
   const v = pointerVelocity;
@@ -448,20 +448,8 @@ interface Hooks {
 (window as unknown as { __studio: Hooks }).__studio = {
   ready: true,
   world,
-  step(n) {
-    for (let i = 0; i < n; i++) {
-      const e = advance(() => world.step());
-      if (e) return e;
-    }
-    return '';
-  },
-  frames(n) {
-    for (let i = 0; i < n; i++) {
-      const e = advance(() => world.frame());
-      if (e) return e;
-    }
-    return '';
-  },
+  step: (n) => repeatSteps(n, () => advance(() => world.step())),
+  frames: (n) => repeatSteps(n, () => advance(() => world.frame())),
   show: showScene,
   edit: () => edit,
   restart: rebuild,

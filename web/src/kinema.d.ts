@@ -159,6 +159,9 @@ export interface FluidWorld extends EmbindObject {
   fps(): number;
   restDensity(): number;
   name(): string;
+  /** The last step's length and the simulated time, s. */
+  dt(): number;
+  time(): number;
   /** The last step's numbers as JSON (FluidStats). */
   stats(): string;
   /** 'position_x' .. 'velocity_z', 'density', 'pressure' as a view of capacity() floats; null for an unknown name.

@@ -22,7 +22,7 @@ import rope from '../../scenes/rope.json?raw';
 import smoke from '../../scenes/smoke.json?raw';
 import snow from '../../scenes/snow.json?raw';
 import './style.css';
-import { loadEngine } from './engine';
+import { loadEngine, repeatSteps } from './engine';
 import { FrameHud } from './hud';
 import { createView3d } from './view3d';
 import { spriteSheetTexture, spriteTexture, type SpriteKind } from './sprites';
@@ -476,13 +476,7 @@ interface Hooks {
 (window as unknown as { __studio: Hooks }).__studio = {
   ready: true,
   world,
-  step(n) {
-    for (let i = 0; i < n; i++) {
-      const e = advance();
-      if (e) return e;
-    }
-    return '';
-  },
+  step: (n) => repeatSteps(n, advance),
   show: showScene,
   particleCount: () => world.size(),
   drawCount: () => (state.shape === 'spheres' ? sphereGeometry.instanceCount : geometry.drawRange.count),

@@ -144,6 +144,8 @@ test('a fluid world in wasm runs a scene to the same bits as kinema run natively
   const stats = JSON.parse(world.stats());
   assert.ok(Math.abs(stats.time - 12 / 60) < 1e-6, `t = ${stats.time}`);
   assert.ok(stats.steps > 12 && stats.maxSpeed > 0.5, `${stats.steps} steps, ${stats.maxSpeed} m/s`);
+  assert.equal(world.time(), stats.time);  // the getters say what the JSON says
+  assert.equal(Math.fround(world.dt()), Math.fround(stats.dt));
   world.delete();
   fs.rmSync(dir, { recursive: true, force: true });
 });

@@ -525,15 +525,15 @@ test('the droplet beads up with the panel\'s surface tension and spreads into a 
       window.__studio.edit().fluid.surfaceTension = ${gamma};
       window.__studio.restart();
       let error = '';
-      while (!error && JSON.parse(window.__studio.world.stats()).time < 0.3) error = window.__studio.step(10);
-      return { error, t: window.__studio.world.stats(), ...fluidState() };
+      while (!error && window.__studio.world.time() < 0.3) error = window.__studio.step(10);
+      return { error, t: window.__studio.world.time(), ...fluidState() };
     })()`);
     assert.equal(r.error, '');
     assert.equal(r.n, 1728);  // the scene's 24 mm cube on a 2 mm lattice
     const width = Math.max(...r.x) - Math.min(...r.x);
     const height = Math.max(...r.y) - Math.min(...r.y);
     const meanY = r.y.reduce((a, b) => a + b, 0) / r.n;
-    shapes.push({ gamma, width, height, meanY, t: JSON.parse(r.t).time });
+    shapes.push({ gamma, width, height, meanY, t: r.t });
     if (gamma > 0) await page.screenshot({ path: path.join(shots, 'fluid-droplet.png') });
   }
   // 0.3 s on (it lands at 0.05 s): held together, a drop about 41 mm across with its mean height at
