@@ -202,7 +202,8 @@ BENCHMARK(CountingSortGrid)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillise
 // seconds per wall second, the mean density error and iterations per step. Args: particles
 // (approximately), threads, solver (0 DFSPH by conjugate gradients, 1 DFSPH by Jacobi as
 // SPlisHSPlasH, 2 WCSPH Becker 2007, 3 DFSPH by conjugate gradients with Akinci 2013 surface
-// tension's passes on, at a gamma too small to change the flow: their cost).
+// tension's passes on, at a gamma too small to change the flow: their cost; 4 and 5 DFSPH by
+// conjugate gradients and by Jacobi at SPlisHSPlasH's 0.01% density error).
 void SolverStep(benchmark::State& state) {
   const auto wanted = static_cast<double>(state.range(0));
   FluidDesc d;
@@ -212,6 +213,8 @@ void SolverStep(benchmark::State& state) {
   if (state.range(2) == 1) d.linear_solver = LinearSolver::Jacobi;
   if (state.range(2) == 2) d.solver = Solver::WcsphBecker2007;
   if (state.range(2) == 3) d.surface_tension = 1.0e-9F;  // the passes cost the same; the flow is unchanged
+  if (state.range(2) == 4 || state.range(2) == 5) d.max_density_error = 1.0e-4F;
+  if (state.range(2) == 5) d.linear_solver = LinearSolver::Jacobi;
   const float s = 2.0F * d.particle_radius;
   const int side = static_cast<int>(std::lround(std::cbrt(wanted / 2.0)));  // side x 2 side x side
   const float a = static_cast<float>(side) * s;
@@ -252,6 +255,8 @@ BENCHMARK(SolverStep)
     ->ArgsProduct({{59000, 100000}, {1, 2}, {0, 1, 2}})
     ->Args({59000, 1, 3})
     ->Args({59000, 2, 3})
+    ->Args({59000, 2, 4})
+    ->Args({59000, 2, 5})
     ->Args({1000000, 2, 0})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()

@@ -19,6 +19,7 @@ import './style.css';
 import { loadEngine } from './engine';
 import { FrameHud } from './hud';
 import type { AnimClip } from './kinema';
+import { createView3d } from './view3d';
 
 const kinema = await loadEngine();
 const hud = new FrameHud();
@@ -66,14 +67,11 @@ const infoEl = document.getElementById('info')!;
 const markersEl = document.getElementById('markers')!;
 
 // --- the 3D view ----------------------------------------------------------------------------------
-const view = document.getElementById('view')!;
-const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
-view.appendChild(renderer.domElement);
-const scene = new THREE.Scene();
-scene.background = new THREE.Color(0x101216);
-const camera = new THREE.PerspectiveCamera(45, 1, 0.05, 500);
+// Drag on the view to orbit around what is animated.
+const { view, renderer, scene, camera, controls, resize: fitView } = createView3d(45, 0.05, 500);
 camera.position.set(0, 2, 11);
-camera.lookAt(0, 1, 0);
+controls.target.set(0, 1, 0);
+camera.lookAt(controls.target);
 scene.add(new THREE.HemisphereLight(0xdde6ff, 0x202020, 1.6));
 const sun = new THREE.DirectionalLight(0xffffff, 2.0);
 sun.position.set(4, 8, 6);
@@ -344,6 +342,7 @@ async function openFiles(files: File[]): Promise<void> {
     camera.near = size / 100;
     camera.far = size * 100;
     camera.updateProjectionMatrix();
+    controls.target.copy(centre);
     camera.lookAt(centre);
     scene.add(gltfRoot);
     if (missing > 0) note = `${main.name}: ${missing} file(s) it names were not given (textures?); drawn without them`;
@@ -375,7 +374,8 @@ function useOwnScene(): void {
   camera.near = 0.05;
   camera.far = 500;
   camera.updateProjectionMatrix();
-  camera.lookAt(0, 1, 0);
+  controls.target.set(0, 1, 0);
+  camera.lookAt(controls.target);
 }
 
 function playGltfClip(name: string): void {
@@ -705,16 +705,7 @@ timeline.addEventListener('pointerup', endDrag);
 timeline.addEventListener('pointercancel', endDrag);
 
 // --- the frame loop ------------------------------------------------------------------------------------
-function resize(): void {
-  const w = view.clientWidth;
-  const h = view.clientHeight;
-  renderer.setPixelRatio(devicePixelRatio);
-  renderer.setSize(w, h, false);
-  camera.aspect = w / Math.max(1, h);
-  camera.updateProjectionMatrix();
-  drawTimeline();
-}
-addEventListener('resize', resize);
+addEventListener('resize', drawTimeline);  // the view fits itself
 
 let lastNow = 0;
 let lastTime = state.time;
@@ -758,7 +749,8 @@ function frame(now: number): void {
 }
 
 openJson(examples[state.example], state.example);
-resize();
+fitView();
+drawTimeline();
 requestAnimationFrame(frame);
 
 // For the browser tests: the page's state, read-only views, and the engine.

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: Kinema contributors
-// What the 3D simulation pages share: a three.js view in the page's #view element (renderer, scene,
+// What the 3D pages share (the animation, particle and fluid pages): a three.js view in the page's #view element (renderer, scene,
 // perspective camera with orbit controls, resized with the window), the ray under the pointer, and a
 // world point's place on the page.
 import * as THREE from 'three';
