@@ -106,7 +106,7 @@ struct Fluid::State {
   bool boundary_ready = false;
   std::vector<BoundaryMesh> meshes;
 
-  std::vector<float> ax, ay, az, factor, kappa, tx, ty, tz, gbx, gby, gbz, hbx, hby, hbz, cg_b, cg_r, cg_p, cg_q, snx, sny, snz;
+  std::vector<float> ax, ay, az, factor, kappa, tx, ty, tz, gbx, gby, gbz, hbx, hby, hbz, cg_b, cg_r, cg_p, cg_q, cg_ax, snx, sny, snz;
   std::vector<std::uint8_t> active;
   std::vector<std::size_t> pair_start;  // DFSPH: where each particle's pairs begin in pgx, pgy, pgz
   std::vector<float> pgx, pgy, pgz;     // and each pair's kernel gradient, grad W_ij, by component
@@ -124,7 +124,7 @@ struct Fluid::State {
             store.column(Column::PositionZ).data(), static_cast<std::uint32_t>(store.size())};
   }
   void resize_scratch(std::size_t n) {
-    for (auto* v : {&ax, &ay, &az, &factor, &kappa, &tx, &ty, &tz, &gbx, &gby, &gbz, &hbx, &hby, &hbz, &cg_b, &cg_r, &cg_p, &cg_q, &snx, &sny, &snz}) v->resize(n);
+    for (auto* v : {&ax, &ay, &az, &factor, &kappa, &tx, &ty, &tz, &gbx, &gby, &gbz, &hbx, &hby, &hbz, &cg_b, &cg_r, &cg_p, &cg_q, &cg_ax, &snx, &sny, &snz}) v->resize(n);
     active.resize(n);
   }
   template <class Fn>
@@ -733,36 +733,32 @@ Status Fluid::State::run_step(const K& k) {
   // column L particles tall needs on the order of L^2 of them; conjugate gradients (preconditioned by
   // the factor) need on the order of L, at the same two neighbour passes per iteration.
   //
-  // out = D G in, on the active particles only when `masked`.
-  const auto product = [&](const float* in, float* out, bool masked) {
+  // out = D G in, at every particle.
+  const auto product = [&](const float* in, float* out) {
     gradient(in);
-    const std::uint8_t* act = active.data();
     each([&](std::size_t, std::size_t b, std::size_t e) {
       for (std::size_t i = b; i < e; ++i) {
-        if (masked && act[i] == 0) {
-          out[i] = 0.0F;
-          continue;
-        }
         const glm::vec3 ui(tx[i], ty[i], tz[i]);
         out[i] = pair_difference_dot(i, tx.data(), ty.data(), tz.data()) * V + 2.0F * glm::dot(ui, gb(i));
       }
     });
   };
   // Conjugate gradients on the active set, preconditioned by the factor. x holds the start (the warm
-  // start) on entry and the solution on exit; cg_b and active are set. Stops once the residual times
-  // `scale` (the density deviation it leaves) is at most tol on average over all particles and at
-  // most 10 tol at every particle (after min_it iterations).
+  // start) on entry and the solution on exit; cg_b and active are set, and cg_ax holds A x at every
+  // particle (active or not: the active-set loop reads it), kept up to date along with x rather than
+  // recomputed. Stops once the residual times `scale` (the density deviation it leaves) is at most tol
+  // on average over all particles and at most 10 tol at every particle (after min_it iterations).
   const auto solve_cg = [&](float* x, float scale, float tol, int min_it, int max_it) {
     const float* B = cg_b.data();
     float* R = cg_r.data();
     float* P = cg_p.data();
     float* Q = cg_q.data();
+    float* AX = cg_ax.data();
     const std::uint8_t* act = active.data();
-    product(x, Q, true);
     double rz = sum([&](std::size_t b, std::size_t e) {
       double s = 0.0;
       for (std::size_t i = b; i < e; ++i) {
-        R[i] = act[i] != 0 ? B[i] - Q[i] : 0.0F;
+        R[i] = act[i] != 0 ? B[i] - AX[i] : 0.0F;
         P[i] = factor[i] * R[i];
         s += static_cast<double>(R[i]) * P[i];
       }
@@ -782,37 +778,37 @@ Status Fluid::State::run_step(const K& k) {
                return m;
              }) * scale;
     };
-    const double initial = mean_residual();
-    double mean = initial;
-    int it = 0;
-    while (it < max_it && (it < min_it || mean > tol || worst_residual() > 10.0 * tol) && rz > 0.0) {
-      product(P, Q, true);
-      const double pq = sum([&](std::size_t b, std::size_t e) {
-        double s = 0.0;
-        for (std::size_t i = b; i < e; ++i) s += static_cast<double>(P[i]) * Q[i];
-        return s;
-      });
-      if (!(pq > 0.0)) break;
-      const auto alpha = static_cast<float>(rz / pq);
-      const double rz_next = sum([&](std::size_t b, std::size_t e) {
+    // x += a P, A x += a Q, and the residual with it (on the active set).
+    const auto update = [&](float a) {
+      return sum([&](std::size_t b, std::size_t e) {
         double s = 0.0;
         for (std::size_t i = b; i < e; ++i) {
-          x[i] += alpha * P[i];
-          R[i] -= alpha * Q[i];
+          x[i] += a * P[i];
+          AX[i] += a * Q[i];
+          if (act[i] != 0) R[i] -= a * Q[i];
           s += static_cast<double>(R[i]) * factor[i] * R[i];
         }
         return s;
       });
+    };
+    const double initial = mean_residual();
+    double mean = initial;
+    int it = 0;
+    while (it < max_it && (it < min_it || mean > tol || worst_residual() > 10.0 * tol) && rz > 0.0) {
+      product(P, Q);
+      const double pq = sum([&](std::size_t b, std::size_t e) {
+        double s = 0.0;
+        for (std::size_t i = b; i < e; ++i) s += static_cast<double>(P[i]) * Q[i];  // P is 0 off the set
+        return s;
+      });
+      if (!(pq > 0.0)) break;
+      const auto alpha = static_cast<float>(rz / pq);
+      const double rz_next = update(alpha);
       mean = mean_residual();
       if (mean > 2.0 * initial && initial > 0.0) {
         // Diverging: a system with no solution (a closed container filled with fluid that the kernel
         // sum calls compressed has nowhere to expand to). The last update is taken back.
-        each([&](std::size_t, std::size_t b, std::size_t e) {
-          for (std::size_t i = b; i < e; ++i) {
-            x[i] -= alpha * P[i];
-            R[i] += alpha * Q[i];
-          }
-        });
+        update(-alpha);
         break;
       }
       const auto beta = static_cast<float>(rz_next / rz);
@@ -829,15 +825,15 @@ Status Fluid::State::run_step(const K& k) {
   // those the solution compresses by more than tol join and the solve goes on from there.
   const auto solve = [&](float* x, const float* deviation, float scale, float tol, int min_it, int max_it) {
     int it = 0;
+    product(x, cg_ax.data());
     for (int round = 0; round < 4; ++round) {
       it += solve_cg(x, scale, tol, round == 0 ? min_it : 0, max_it - it);
       if (it >= max_it) break;
-      product(x, cg_q.data(), false);
-      const float* Q = cg_q.data();
+      const float* AX = cg_ax.data();
       const double joined = sum([&](std::size_t b, std::size_t e) {
         double s = 0.0;
         for (std::size_t i = b; i < e; ++i) {
-          if (active[i] == 0 && (deviation[i] - Q[i]) * scale > tol) {
+          if (active[i] == 0 && (deviation[i] - AX[i]) * scale > tol) {
             active[i] = 1;
             cg_b[i] = deviation[i];
             s += 1.0;
