@@ -307,6 +307,9 @@ function buildPanel(): void {
   f.add(fluid, 'viscosity', 0, 0.01, 1e-6).name('viscosity ν (m²/s)').onFinishChange(rebuild);
   f.add(fluid, 'xsph', 0, 0.5, 0.01).name('XSPH').onFinishChange(rebuild);
   f.add(fluid, 'surfaceTension', 0, 5, 0.05).name('surface tension γ (Akinci)').onFinishChange(rebuild);
+  // Gravity along y (0: weightless, where surface tension pulls a drop round).
+  const g = (fluid.gravity ??= [0, -9.81, 0]) as number[];
+  f.add({ get y() { return g[1]; }, set y(v: number) { g[1] = v; } }, 'y', -20, 0, 0.01).name('gravity y (m/s²)').onFinishChange(rebuild);
   const walls = (edit.boundaries ?? []) as Json[];
   if (walls.length > 0) {
     walls[0].viscosity ??= 0;

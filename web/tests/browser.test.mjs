@@ -516,13 +516,14 @@ test('every fluid scene runs with each solver, kernel and neighbour structure an
   await page.close();
 });
 
-test('the droplet beads up with the panel\'s surface tension and spreads into a puddle without it', async () => {
+test('the droplet beads up with the panel\'s surface tension, spreads into a puddle without it and pulls round without gravity', async () => {
   const { page, problems } = await open('fluid.html?autoplay=0&scene=droplet');
   const shapes = [];
-  for (const gamma of [5, 0]) {
+  for (const [gamma, gravity] of [[5, -9.81], [0, -9.81], [5, 0]]) {
     const r = await page.evaluate(`(() => {
       const fluidState = ${fluidState.toString()};
       window.__studio.edit().fluid.surfaceTension = ${gamma};
+      window.__studio.edit().fluid.gravity = [0, ${gravity}, 0];
       window.__studio.restart();
       let error = '';
       while (!error && window.__studio.world.time() < 0.3) error = window.__studio.step(10);
@@ -533,15 +534,21 @@ test('the droplet beads up with the panel\'s surface tension and spreads into a 
     const width = Math.max(...r.x) - Math.min(...r.x);
     const height = Math.max(...r.y) - Math.min(...r.y);
     const meanY = r.y.reduce((a, b) => a + b, 0) / r.n;
-    shapes.push({ gamma, width, height, meanY, t: r.t });
-    if (gamma > 0) await page.screenshot({ path: path.join(shots, 'fluid-droplet.png') });
+    const c = ['x', 'y', 'z'].map((k) => r[k].reduce((a, b) => a + b, 0) / r.n);
+    const reach = Math.max(...r.x.map((x, i) => Math.hypot(x - c[0], r.y[i] - c[1], r.z[i] - c[2])));
+    shapes.push({ gamma, gravity, width, height, meanY, reach, t: r.t });
+    if (gamma > 0 && gravity < 0) await page.screenshot({ path: path.join(shots, 'fluid-droplet.png') });
   }
   // 0.3 s on (it lands at 0.05 s): held together, a drop about 41 mm across with its mean height at
   // 6 mm; without surface tension a puddle from wall to wall, its mean height at 3 mm.
-  const [drop, puddle] = shapes;
+  const [drop, puddle, weightless] = shapes;
   assert.ok(drop.width < 0.045, `the drop stays off the 60 mm tank's walls: ${JSON.stringify(shapes)}`);
   assert.ok(puddle.width > 0.057, `the puddle reaches them: ${JSON.stringify(shapes)}`);
   assert.ok(drop.meanY > 1.5 * puddle.meanY, `the drop stands higher: ${JSON.stringify(shapes)}`);
+  // Weightless (the panel's gravity at 0), the cube pulls round: its farthest particle from the centre
+  // comes in from the cube's corner (19.1 mm: half the diagonal of 22 mm between the corner particles'
+  // centres) towards the sphere of the same volume (13.9 mm, a radius in from its surface).
+  assert.ok(weightless.reach < 0.0155, `weightless: ${JSON.stringify(weightless)}`);
   assert.deepEqual(problems, []);
   await page.close();
 });
