@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # SPDX-FileCopyrightText: Kinema contributors
-# Builds the libFuzzer targets (clang, ASan+UBSan) and runs them for SECONDS in all (default 30;
+# Builds the libFuzzer targets (the sanitize preset: clang, ASan+UBSan) and runs them for SECONDS in all (default 30;
 # two thirds to the animation readers, a third to the particle and fluid scene, OBJ and PLY readers)
 # over seed corpora: the shipped clips, the shared glTF samples, the shipped scenes, the shipped PLY and a small OBJ
 # (copied into build/fuzz/ with the reader byte in front, never into the project).
@@ -12,8 +12,8 @@ seconds="${1:-30}"
 if command -v ccache >/dev/null; then
   export CMAKE_CXX_COMPILER_LAUNCHER=ccache CCACHE_DIR="${CCACHE_DIR:-$PWD/build/ccache}"
 fi
-cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz --target kinema_anim_fuzz kinema_particles_fuzz >/dev/null
+cmake --preset sanitize >/dev/null
+cmake --build --preset sanitize --target kinema_anim_fuzz kinema_particles_fuzz >/dev/null
 corpus=build/fuzz/corpus
 mkdir -p "$corpus"
 seed() {  # seed KIND FILE: the file with the reader byte in front
@@ -46,6 +46,6 @@ done
 for f in scenes/meshes/*.ply; do { printf '\x02'; cat "$f"; } >"$particles/$(basename "$f").2"; done
 printf '\x01v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nf 1 2 3 4\nf -5 -4 -1\nf 1/1/1 2/2/2 5//3\n' >"$particles/quad.obj.1"
 cd build/fuzz
-./tests/fuzz/kinema_anim_fuzz -max_total_time="$((seconds * 2 / 3))" -max_len=65536 -timeout=10 -print_final_stats=1 corpus 2>&1 | tail -n 12
-./tests/fuzz/kinema_particles_fuzz -max_total_time="$((seconds - seconds * 2 / 3))" -max_len=16384 -timeout=10 -rss_limit_mb=2048 \
+../sanitize/tests/fuzz/kinema_anim_fuzz -max_total_time="$((seconds * 2 / 3))" -max_len=65536 -timeout=10 -print_final_stats=1 corpus 2>&1 | tail -n 12
+../sanitize/tests/fuzz/kinema_particles_fuzz -max_total_time="$((seconds - seconds * 2 / 3))" -max_len=16384 -timeout=10 -rss_limit_mb=2048 \
   -print_final_stats=1 particles-corpus 2>&1 | tail -n 12

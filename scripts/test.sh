@@ -9,6 +9,7 @@ set -uo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh || exit 1
 bash scripts/build.sh || { echo "summary: 0 passed, 1 failed (the build failed)"; exit 1; }
+echo "   (installing and building: ${SECONDS} s)"
 export NODE_PATH=/usr/share/nodejs
 if command -v ccache >/dev/null; then
   export CMAKE_CXX_COMPILER_LAUNCHER=ccache CCACHE_DIR="${CCACHE_DIR:-$PWD/build/ccache}"
@@ -17,6 +18,9 @@ fi
 passed=0
 failed=0
 log=$(mktemp)
+# took: the seconds since the last call (each suite's time, printed after its result).
+mark=$SECONDS
+took() { echo "   ($((SECONDS - mark)) s)"; mark=$SECONDS; }
 
 # ctest_suite NAME PRESET: runs a test preset and adds its counts.
 ctest_suite() {
@@ -33,6 +37,7 @@ ctest_suite() {
   total=$(sed -E 's/.* failed out of ([0-9]+).*/\1/' <<<"$line")
   passed=$((passed + total - bad))
   failed=$((failed + bad))
+  took
 }
 
 # node_suite NAME FILE...: runs node's test runner and adds its counts.
@@ -54,11 +59,12 @@ node_suite() {
   [ "$f" = 0 ] || cat "$log"
   passed=$((passed + p))
   failed=$((failed + f))
+  took
 }
 
 ctest_suite "C++ unit tests in wasm under node" wasm
 ctest_suite "C++ unit tests, command line and native/wasm identity (native)" release
-echo "== building the sanitizer preset"
+echo "== building the sanitizer preset (clang: the tests and the fuzz targets)"
 if cmake --preset sanitize >/dev/null && cmake --build --preset sanitize >"$log" 2>&1; then
   ctest_suite "C++ unit tests under ASan and UBSan" sanitize
 else
@@ -75,6 +81,7 @@ else
   echo "the fuzzer found a crash (input left in build/fuzz/)"
   failed=$((failed + 1))
 fi
+took
 node_suite "binding tests (node)" tests/bindings.test.mjs tests/anim-bindings.test.mjs
 node_suite "browser tests (headless Chromium)" tests/browser.test.mjs
 rm -f "$log"

@@ -32,13 +32,22 @@ inline tl::unexpected<Error> wrong(const std::string& path, const std::string& e
   return fail(path + ": expected " + expected + ", found " + show(found));
 }
 
-inline Status known(const json& j, const std::string& path, std::initializer_list<const char*> fields) {
+/// Refuses the first key of j that is_field does not accept, naming it by its path.
+template <class IsField>
+Status known_if(const json& j, const std::string& path, const IsField& is_field) {
   for (auto it = j.begin(); it != j.end(); ++it) {
-    bool ok = false;
-    for (const char* f : fields) ok |= it.key() == f;
-    if (!ok) return fail((path.empty() ? "" : path + ".") + it.key() + ": not a field here (a misspelling?)");
+    if (!is_field(it.key())) return fail((path.empty() ? "" : path + ".") + it.key() + ": not a field here (a misspelling?)");
   }
   return {};
+}
+
+inline Status known(const json& j, const std::string& path, std::initializer_list<const char*> fields) {
+  return known_if(j, path, [&](const std::string& key) {
+    for (const char* f : fields) {
+      if (key == f) return true;
+    }
+    return false;
+  });
 }
 
 inline Status number(const json& j, const std::string& path, float& out) {

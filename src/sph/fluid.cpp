@@ -648,6 +648,14 @@ Status Fluid::State::run_step(const K& k) {
       }
     });
   }
+  // grad W_ij for particle i's q-th pair: stored by DFSPH, computed by the other solvers.
+  const auto pair_grad = [&](std::size_t i, std::size_t q) {
+    if (dfsph) {
+      const std::size_t at = pair_start[i] + q;
+      return glm::vec3(pgx[at], pgy[at], pgz[at]);
+    }
+    return k.grad(rij(i, fluid_nb.of(static_cast<std::uint32_t>(i))[q]));
+  };
   // sum_q (u_i - u_j) . grad W_ij and sum_q (x_i + x_j) grad W_ij over particle i's pairs.
   const auto pair_difference_dot = [&](std::size_t i, const float* ux, const float* uy, const float* uz) {
     const std::size_t at = pair_start[i];
@@ -917,7 +925,8 @@ Status Fluid::State::run_step(const K& k) {
     each([&](std::size_t, std::size_t b, std::size_t e) {
       for (std::size_t i = b; i < e; ++i) {
         glm::vec3 nrm(0.0F);
-        for (const std::uint32_t j : fluid_nb.of(static_cast<std::uint32_t>(i))) nrm += (mass / rho[j]) * k.grad(rij(i, j));
+        const auto nb = fluid_nb.of(static_cast<std::uint32_t>(i));
+        for (std::size_t q = 0; q < nb.size(); ++q) nrm += (mass / rho[nb[q]]) * pair_grad(i, q);
         snx[i] = h * nrm.x;
         sny[i] = h * nrm.y;
         snz[i] = h * nrm.z;
@@ -963,9 +972,11 @@ Status Fluid::State::run_step(const K& k) {
       } else if (nu > 0.0F) {
         // Monaghan 2005: 2 (d + 2) nu sum_j (m_j / rho_j) (v_ij . x_ij) / (|x_ij|^2 + 0.01 h^2) grad W_ij.
         glm::vec3 f(0.0F);
-        for (const std::uint32_t j : fluid_nb.of(static_cast<std::uint32_t>(i))) {
+        const auto nb = fluid_nb.of(static_cast<std::uint32_t>(i));
+        for (std::size_t q = 0; q < nb.size(); ++q) {
+          const std::uint32_t j = nb[q];
           const glm::vec3 x = rij(i, j);
-          f += ((mass / rho[j]) * glm::dot(vi - vel(j), x) / (glm::dot(x, x) + 0.01F * h2)) * k.grad(x);
+          f += ((mass / rho[j]) * glm::dot(vi - vel(j), x) / (glm::dot(x, x) + 0.01F * h2)) * pair_grad(i, q);
         }
         a += 10.0F * nu * f;
       }

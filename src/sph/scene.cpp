@@ -55,10 +55,18 @@ constexpr NumberField kNumbers[] = {
 
 Status fluid_desc(const json& j, const std::string& path, FluidDesc& d) {
   if (!j.is_object()) return wrong(path, "an object", j);
-  KINEMA_TRY(known(j, path, {"particleRadius", "supportFactor", "restDensity", "viscosity", "muellerViscosity", "xsph", "surfaceTension",
-                             "muellerStiffness", "taitStiffness", "maxDensityError", "maxDivergenceError", "cfl", "minDt", "maxDt",
-                             "maxSpeed", "solver", "kernel", "neighbourSearch", "linearSolver", "gravity", "minIterations",
-                             "maxIterations", "divergenceSolve", "warmStart", "threads", "capacity"}));
+  // The known fields: the numbers above and these.
+  constexpr const char* kOthers[] = {"solver", "kernel", "neighbourSearch", "linearSolver", "gravity", "minIterations",
+                                     "maxIterations", "divergenceSolve", "warmStart", "threads", "capacity"};
+  KINEMA_TRY(json_fields::known_if(j, path, [&](const std::string& key) {
+    for (const NumberField& f : kNumbers) {
+      if (key == f.name) return true;
+    }
+    for (const char* f : kOthers) {
+      if (key == f) return true;
+    }
+    return false;
+  }));
   for (const NumberField& f : kNumbers) {
     if (j.contains(f.name)) KINEMA_TRY(number(j[f.name], path + "." + f.name, d.*f.member));
   }

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 # SPDX-FileCopyrightText: Kinema contributors
-# libFuzzer targets (the fuzz preset; scripts/fuzz.sh runs them over a seed corpus).
+# libFuzzer targets (built by the sanitize preset; scripts/fuzz.sh runs them over a seed corpus).
 add_executable(kinema_anim_fuzz anim_fuzz.cpp)
 target_link_libraries(kinema_anim_fuzz PRIVATE kinema::anim)
 target_link_options(kinema_anim_fuzz PRIVATE -fsanitize=fuzzer)

@@ -173,19 +173,23 @@ TEST(Fluid, TheMouseDragsTheWaterAlongAndPushesItApart) {
   }
 }
 
+// One thread goes over each pair once in DFSPH's passes, the threads over every pair from both ends.
 TEST(Fluid, OneAndTwoThreadsGiveTheSameBits) {
   const glm::vec3 tank(0.3F, 0.3F, 0.06F);
-  std::vector<float> x[2];
-  for (int t = 0; t < 2; ++t) {
-    FluidDesc d;
-    d.particle_radius = 0.005F;
-    d.threads = t + 1;
-    Fluid f = tank_with_column(d, tank, {0.1F, 0.2F, 0.06F});
-    ASSERT_TRUE(f.advance(0.05).has_value());
-    const auto px = f.store().column(Column::PositionX);
-    x[t].assign(px.begin(), px.end());
+  for (const LinearSolver solver : {LinearSolver::ConjugateGradient, LinearSolver::Jacobi}) {
+    std::vector<float> x[2];
+    for (int t = 0; t < 2; ++t) {
+      FluidDesc d;
+      d.particle_radius = 0.005F;
+      d.linear_solver = solver;
+      d.threads = t + 1;
+      Fluid f = tank_with_column(d, tank, {0.1F, 0.2F, 0.06F});
+      ASSERT_TRUE(f.advance(0.05).has_value());
+      const auto px = f.store().column(Column::PositionX);
+      x[t].assign(px.begin(), px.end());
+    }
+    EXPECT_EQ(x[0], x[1]) << to_string(solver);
   }
-  EXPECT_EQ(x[0], x[1]);
 }
 
 TEST(Fluid, StopsWithTheStepAndParticleWhenItBlowsUp) {
