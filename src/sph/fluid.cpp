@@ -648,13 +648,13 @@ Status Fluid::State::run_step(const K& k) {
       }
     });
   }
-  // grad W_ij for particle i's q-th pair: stored by DFSPH, computed by the other solvers.
-  const auto pair_grad = [&](std::size_t i, std::size_t q) {
+  // grad W_ij for particle i's q-th pair, x = x_i - x_j: stored by DFSPH, computed by the other solvers.
+  const auto pair_grad = [&](std::size_t i, std::size_t q, const glm::vec3& x) {
     if (dfsph) {
       const std::size_t at = pair_start[i] + q;
       return glm::vec3(pgx[at], pgy[at], pgz[at]);
     }
-    return k.grad(rij(i, fluid_nb.of(static_cast<std::uint32_t>(i))[q]));
+    return k.grad(x);
   };
   // sum_q (u_i - u_j) . grad W_ij and sum_q (x_i + x_j) grad W_ij over particle i's pairs.
   const auto pair_difference_dot = [&](std::size_t i, const float* ux, const float* uy, const float* uz) {
@@ -926,7 +926,7 @@ Status Fluid::State::run_step(const K& k) {
       for (std::size_t i = b; i < e; ++i) {
         glm::vec3 nrm(0.0F);
         const auto nb = fluid_nb.of(static_cast<std::uint32_t>(i));
-        for (std::size_t q = 0; q < nb.size(); ++q) nrm += (mass / rho[nb[q]]) * pair_grad(i, q);
+        for (std::size_t q = 0; q < nb.size(); ++q) nrm += (mass / rho[nb[q]]) * pair_grad(i, q, rij(i, nb[q]));
         snx[i] = h * nrm.x;
         sny[i] = h * nrm.y;
         snz[i] = h * nrm.z;
@@ -976,7 +976,7 @@ Status Fluid::State::run_step(const K& k) {
         for (std::size_t q = 0; q < nb.size(); ++q) {
           const std::uint32_t j = nb[q];
           const glm::vec3 x = rij(i, j);
-          f += ((mass / rho[j]) * glm::dot(vi - vel(j), x) / (glm::dot(x, x) + 0.01F * h2)) * pair_grad(i, q);
+          f += ((mass / rho[j]) * glm::dot(vi - vel(j), x) / (glm::dot(x, x) + 0.01F * h2)) * pair_grad(i, q, x);
         }
         a += 10.0F * nu * f;
       }

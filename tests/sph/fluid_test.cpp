@@ -173,7 +173,7 @@ TEST(Fluid, TheMouseDragsTheWaterAlongAndPushesItApart) {
   }
 }
 
-// One thread goes over each pair once in DFSPH's passes, the threads over every pair from both ends.
+// Both linear solvers: the chunks of the threads' loops must not change any sum's order.
 TEST(Fluid, OneAndTwoThreadsGiveTheSameBits) {
   const glm::vec3 tank(0.3F, 0.3F, 0.06F);
   for (const LinearSolver solver : {LinearSolver::ConjugateGradient, LinearSolver::Jacobi}) {
