@@ -19,6 +19,7 @@ option(KINEMA_BUILD_WEB "Build the embind module for the browser studio (wasm on
 option(KINEMA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(KINEMA_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(KINEMA_WASM_SIMD "Let the wasm build use 128-bit SIMD (without the SLP vectoriser, see docs/build.md)" ON)
+option(KINEMA_WASM_THREADS "Build the wasm libraries with -pthread (the studio's threaded fluid module, kinema_fluid_mt)" OFF)
 set(KINEMA_WASM_BUILD_DIR "" CACHE PATH "A wasm build folder whose results the native tests compare with")
 
 include(cmake/KinemaSettings.cmake)

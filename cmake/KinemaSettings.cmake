@@ -37,6 +37,12 @@ if(EMSCRIPTEN)
     target_link_options(kinema_settings INTERFACE -msimd128)
   endif()
   target_link_options(kinema_settings INTERFACE -sALLOW_MEMORY_GROWTH=1)
+  if(KINEMA_WASM_THREADS)
+    # Threads in wasm: shared memory and Web Workers, so every object file needs atomics (-pthread);
+    # the module then loads only on a cross-origin isolated page (docs/build.md).
+    target_compile_options(kinema_settings INTERFACE -pthread)
+    target_link_options(kinema_settings INTERFACE -pthread)
+  endif()
 else()
   find_package(Threads REQUIRED)
   target_link_libraries(kinema_settings INTERFACE Threads::Threads)

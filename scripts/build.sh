@@ -14,7 +14,9 @@ fi
 
 cmake --preset wasm >/dev/null
 cmake --build --preset wasm
+cmake --preset wasm-threads >/dev/null
+cmake --build --preset wasm-threads
 cmake --preset release >/dev/null
 cmake --build --preset release
 (cd web && npx tsc --noEmit && npx vite build --logLevel error)
-echo "kinema: built build/release (native), build/wasm (WebAssembly) and web/dist (studio)"
+echo "kinema: built build/release (native), build/wasm and build/wasm-threads (WebAssembly) and web/dist (studio)"

@@ -52,6 +52,20 @@ struct Job {
   }
 };
 
+#if KINEMA_HAS_THREADS
+// The caller's lock of the pool: natively a plain lock; in wasm a spin on try_lock, since a
+// contended lock waits on a futex, which the page's thread must not do.
+std::lock_guard<std::mutex> caller_lock(std::mutex& m) {
+#if defined(__EMSCRIPTEN_PTHREADS__)
+  while (!m.try_lock()) {
+  }
+#else
+  m.lock();
+#endif
+  return std::lock_guard<std::mutex>(m, std::adopt_lock);
+}
+#endif
+
 }  // namespace
 
 #if KINEMA_HAS_THREADS
@@ -135,16 +149,32 @@ void TaskSystem::parallel_for(std::size_t count, std::size_t grain, const RangeF
 #if KINEMA_HAS_THREADS
   if (pool_ && job.chunks > 1) {
     {
-      std::lock_guard<std::mutex> lock(pool_->mutex);
+      const std::lock_guard<std::mutex> lock = caller_lock(pool_->mutex);
       pool_->job = &job;
       ++pool_->generation;
     }
     pool_->wake.notify_all();
     const std::size_t ran = job.work();
+#if defined(__EMSCRIPTEN_PTHREADS__)
+    // The caller is usually the page's thread, which must not wait on a futex (Emscripten warns,
+    // and spins there anyway): it spins itself until the workers are out of the job, checking under
+    // the lock so that none can pick the job up after it is gone.
+    bool first = true;
+    for (;;) {
+      const std::lock_guard<std::mutex> lock = caller_lock(pool_->mutex);
+      if (first) job.done += ran;
+      first = false;
+      if (pool_->active == 0 && job.done == job.chunks) {
+        pool_->job = nullptr;
+        break;
+      }
+    }
+#else
     std::unique_lock<std::mutex> lock(pool_->mutex);
     job.done += ran;
     pool_->finished.wait(lock, [&] { return pool_->active == 0 && job.done == job.chunks; });
     pool_->job = nullptr;
+#endif
   } else {
     job.work();
   }

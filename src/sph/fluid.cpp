@@ -92,7 +92,8 @@ struct Fluid::State {
   float r = 0.0F, h = 0.0F, spacing = 0.0F, volume = 0.0F, mass = 0.0F;
   ParticleStore store;
   std::size_t c_density = 0, c_pressure = 0, c_stiffness = 0, c_div_stiffness = 0;
-  std::unique_ptr<TaskSystem> tasks;
+  std::unique_ptr<TaskSystem> own_tasks;
+  TaskSystem* tasks = nullptr;
   HashedGrid sorter;                        // the Z-curve order, and the search when structure is the grid
   std::unique_ptr<NeighbourSearch> search;  // the k-d tree or the octree, when chosen
   NeighbourLists fluid_nb, boundary_nb;
@@ -118,7 +119,7 @@ struct Fluid::State {
   float push_rate = 0.0F;         // and how fast, 1/s
   double step_left = std::numeric_limits<double>::infinity();  // advance()'s time left to its end, s
 
-  TaskSystem* pool() const { return tasks.get(); }
+  TaskSystem* pool() const { return tasks; }
   [[nodiscard]] PointSet points() const {
     return {store.column(Column::PositionX).data(), store.column(Column::PositionY).data(),
             store.column(Column::PositionZ).data(), static_cast<std::uint32_t>(store.size())};
@@ -304,7 +305,12 @@ Result<Fluid> Fluid::create(const FluidDesc& d) {
   s->c_pressure = *s->store.add_column("pressure");
   s->c_stiffness = *s->store.add_column("dfsph_stiffness");
   s->c_div_stiffness = *s->store.add_column("dfsph_divergence_stiffness");
-  if (d.threads > 1) s->tasks = std::make_unique<TaskSystem>(d.threads);
+  if (d.tasks != nullptr) {
+    s->tasks = d.tasks;
+  } else if (d.threads > 1) {
+    s->own_tasks = std::make_unique<TaskSystem>(d.threads);
+    s->tasks = s->own_tasks.get();
+  }
   if (d.structure != NeighbourStructure::HashedGrid) s->search = make_neighbour_search(d.structure);
   return Fluid(std::move(s));
 }

@@ -3,9 +3,9 @@
 // The studio's fluid in one run: the dam break at the studio's size (10 648 particles, r = 2.25 mm)
 // for 100 steps from the release, by each solver, natively (kinema run, 1 and 2 threads, with
 // --native PATH), in wasm in this node process (the studio's SIMD module, one thread) and in
-// headless Chromium on the studio's fluid page (--chromium; the time the page measures around each
-// engine call). Prints a Markdown table: median ms per step, particle-steps per second, and the
-// simulated time per wall-clock second.
+// headless Chromium on the studio's fluid page (--chromium; on one thread, ?threads=1, and on two,
+// the threaded module; the time the page measures around each engine call). Prints a Markdown
+// table: median ms per step, particle-steps per second, and the simulated time per wall-clock second.
 //   node bench/fluid.bench.mjs [--native ../build/release/apps/kinema/kinema] [--chromium] [--steps 100]
 import { execFileSync, spawn } from 'node:child_process';
 import fs from 'node:fs';
@@ -85,21 +85,28 @@ if (chromium) {
       }
     }
     const b = await browser.launch({ executablePath: '/usr/bin/chromium', headless: true, args: ['--no-sandbox', '--disable-gpu'] });
-    const page = await b.newPage();
-    await page.goto(`http://127.0.0.1:${port}/fluid.html?autoplay=0&scene=dam-break`);
-    await page.waitForFunction(() => window.__studio?.ready === true, null, { timeout: 60000 });
-    for (const [name, fluid] of solvers) {
-      const r = await page.evaluate(([f, n]) => {
-        const s = window.__studio;
-        s.show('dam-break');
-        Object.assign(s.edit().fluid, f);
-        s.restart();
-        const error = s.step(n);
-        const st = JSON.parse(s.world.stats());
-        return { error, ms: s.stepMs(), particles: s.world.size(), dt: st.time / st.steps, it: st.pressureIterations, err: st.densityError };
-      }, [fluid, steps]);
-      if (r.error) throw new Error(r.error);
-      row('Chromium (the studio page, 1 thread)', name, r.ms, r.particles, r.dt, `${r.it} it., error ${(r.err * 100).toFixed(3)}%; median of the last 60 steps`);
+    // One thread (the single-threaded module) and two (the threaded one: the page is isolated).
+    for (const threads of [1, 2]) {
+      const page = await b.newPage();
+      await page.goto(`http://127.0.0.1:${port}/fluid.html?autoplay=0&scene=dam-break&threads=${threads}`);
+      await page.waitForFunction(() => window.__studio?.ready === true, null, { timeout: 60000 });
+      const got = await page.evaluate(() => window.__studio.world.threads());
+      if (got !== threads) throw new Error(`the page runs on ${got} threads, not ${threads}`);
+      for (const [name, fluid] of solvers) {
+        const r = await page.evaluate(([f, n]) => {
+          const s = window.__studio;
+          s.show('dam-break');
+          Object.assign(s.edit().fluid, f);
+          s.restart();
+          const error = s.step(n);
+          const st = JSON.parse(s.world.stats());
+          return { error, ms: s.stepMs(), particles: s.world.size(), dt: st.time / st.steps, it: st.pressureIterations, err: st.densityError };
+        }, [fluid, steps]);
+        if (r.error) throw new Error(r.error);
+        row(`Chromium (the studio page, ${threads} thread${threads > 1 ? 's' : ''})`, name, r.ms, r.particles, r.dt,
+          `${r.it} it., error ${(r.err * 100).toFixed(3)}%; median of the last 60 steps`);
+      }
+      await page.close();
     }
     await b.close();
   } finally {

@@ -2,6 +2,26 @@
 # SPDX-FileCopyrightText: Kinema contributors
 # The engine for JavaScript: one ES module (kinema_web.mjs + kinema_web.wasm) that the studio, the
 # node binding tests and the wasm benchmarks all load.
+if(KINEMA_WASM_THREADS)
+  # The studio's fluid page on a cross-origin isolated page: the fluid bindings alone, on threads.
+  # A pool of 3 workers is started with the module (a thread started later would need the browser's
+  # event loop, which a blocked caller never returns to), so a world takes at most 4 threads.
+  add_executable(kinema_fluid_mt fluid_bindings.cpp)
+  target_link_libraries(kinema_fluid_mt PRIVATE kinema::sph)
+  set_target_properties(kinema_fluid_mt PROPERTIES SUFFIX ".mjs" RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/web)
+  target_link_options(kinema_fluid_mt PRIVATE --bind -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createKinemaFluid
+                      -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=web,worker,node -sFILESYSTEM=0 -sPTHREAD_POOL_SIZE=3
+                      -Wno-pthreads-mem-growth)
+  # Into web/public/mt/ (ignored by git), which Vite serves and copies as they are: bundled, the
+  # module's own URL would be the page's chunk, and its workers would load the whole page.
+  add_custom_command(TARGET kinema_fluid_mt POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_SOURCE_DIR}/web/public/mt
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_BINARY_DIR}/web/kinema_fluid_mt.mjs ${CMAKE_BINARY_DIR}/web/kinema_fluid_mt.wasm
+            ${CMAKE_BINARY_DIR}/web/kinema_fluid_mt.worker.js ${PROJECT_SOURCE_DIR}/web/public/mt/
+    VERBATIM)
+  return()
+endif()
+
 add_executable(kinema_web anim_bindings.cpp curve_bindings.cpp particles_bindings.cpp fluid_bindings.cpp bench_bindings.cpp ${PROJECT_SOURCE_DIR}/tests/tools/curve_sample_hash.cpp)
 target_include_directories(kinema_web PRIVATE ${PROJECT_SOURCE_DIR}/tests/tools ${PROJECT_SOURCE_DIR}/bench)
 target_link_libraries(kinema_web PRIVATE kinema::anim kinema::particles kinema::sph)

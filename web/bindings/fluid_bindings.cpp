@@ -9,14 +9,17 @@
 #include <emscripten/bind.h>
 #include <emscripten/val.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "kinema/core/task.h"
 #include "kinema/core/triangle_mesh.h"
 #include "store_view.h"
 #include "kinema/sph/scene.h"
@@ -39,12 +42,30 @@ std::string ply_mesh_json(const std::string& bytes, const std::string& name) {
   return nlohmann::json{{"vertices", v}, {"triangles", t}}.dump();
 }
 
+#ifdef __EMSCRIPTEN_PTHREADS__
+/// The threaded module's task systems, one per thread count, shared by every world and kept when a
+/// world is replaced: ending a thread means joining it, which the page's thread must not block on.
+/// At most 4 threads, the caller's and the 3 workers the module starts with (-sPTHREAD_POOL_SIZE=3):
+/// a thread started later needs the browser's event loop to load its worker.
+kinema::TaskSystem* shared_tasks(int threads) {
+  static std::unique_ptr<kinema::TaskSystem> by_count[5];
+  threads = std::min(threads, 4);
+  if (threads <= 1) return nullptr;
+  auto& tasks = by_count[threads];
+  if (!tasks) tasks = std::make_unique<kinema::TaskSystem>(threads);
+  return tasks.get();
+}
+#endif
+
 class FluidWorld {
  public:
   /// Reads a scene and starts it: '' or the error (the previous scene stays).
   std::string load(const std::string& json) {
     auto scene = fluid_scene_from_json_text(json);
     if (!scene) return scene.error().message;
+#ifdef __EMSCRIPTEN_PTHREADS__
+    scene->fluid.tasks = shared_tasks(scene->fluid.threads);
+#endif
     auto run = FluidRun::create(*scene);
     if (!run) return run.error().message;
     scene_ = std::move(*scene);
@@ -70,6 +91,12 @@ class FluidWorld {
     if (run_) run_->fluid().set_push({f(x), f(y), f(z)}, f(radius), f(strength), {f(vx), f(vy), f(vz)}, f(rate));
   }
   int size() const { return run_ ? static_cast<int>(run_->fluid().size()) : 0; }
+  /// The threads the fluid's loops run on (1 in the single-threaded module, whatever was asked).
+  int threads() const {
+    if (!run_) return 0;
+    const FluidDesc& d = run_->fluid().desc();
+    return d.tasks != nullptr ? d.tasks->thread_count() : std::min(d.threads, kinema::TaskSystem::hardware_threads());
+  }
   int capacity() const { return run_ ? static_cast<int>(run_->fluid().store().capacity()) : 0; }
   int leftOut() const { return run_ ? static_cast<int>(run_->left_out()) : 0; }
   double radius() const { return scene_.fluid.particle_radius; }
@@ -131,6 +158,7 @@ EMSCRIPTEN_BINDINGS(kinema_sph) {
       .function("step", &FluidWorld::step)
       .function("push", &FluidWorld::push)
       .function("size", &FluidWorld::size)
+      .function("threads", &FluidWorld::threads)
       .function("capacity", &FluidWorld::capacity)
       .function("leftOut", &FluidWorld::leftOut)
       .function("radius", &FluidWorld::radius)

@@ -20,11 +20,12 @@ import pourOverObstacle from '../../scenes/fluid-pour-over-obstacle.json?raw';
 import droplet from '../../scenes/fluid-droplet.json?raw';
 import icosphereUrl from '../../scenes/meshes/icosphere.ply?url';
 import './style.css';
-import { loadEngine, repeatSteps } from './engine';
+import { loadFluidEngine, repeatSteps } from './engine';
 import { FrameHud } from './hud';
 import { createView3d } from './view3d';
 
-const kinema = await loadEngine();
+const engine = await loadFluidEngine();
+const kinema = engine.module;
 const hud = new FrameHud();
 const params = new URLSearchParams(location.search);
 
@@ -58,7 +59,7 @@ const state = {
   drag: 100,
 };
 // The studio's defaults over a scene's own (which are sized for kinema run): a particle radius for
-// about 10 k particles and one thread (wasm here runs on the page's thread).
+// about 10 k particles, and the threads the engine has (loadFluidEngine).
 const studioDefaults: Record<string, Json> = {
   'dam-break': { particleRadius: 0.00225 },
   'double-dam-break': { particleRadius: 0.0037 },
@@ -71,7 +72,7 @@ let edit: Json = sceneForStudio(state.scene);
 function sceneForStudio(name: string): Json {
   const j = JSON.parse(scenes[name]) as Json;
   const fluid = (j.fluid ?? {}) as Json;
-  Object.assign(fluid, studioDefaults[name], { threads: 1 });
+  Object.assign(fluid, studioDefaults[name], { threads: engine.threads });
   if (radiusFlag > 0) fluid.particleRadius = radiusFlag;
   fluid.capacity ??= 65536;
   fluid.solver ??= 'dfsph';
@@ -173,9 +174,13 @@ function refreshViews(): Float32Array[] {
 }
 
 // After a load: one instance attribute per column, sized to the fluid's capacity.
+// With the threaded engine the columns live in shared memory, which WebGL does not read from:
+// the page draws copies of them instead (8 columns of 10 k floats a frame).
+let copies: Float32Array[] = [];
 function bindColumns(): void {
+  copies = engine.shared ? refreshViews().map((view) => new Float32Array(view.length)) : [];
   refreshViews().forEach((view, i) => {
-    const a = new THREE.InstancedBufferAttribute(view, 1);
+    const a = new THREE.InstancedBufferAttribute(engine.shared ? copies[i] : view, 1);
     a.setUsage(THREE.DynamicDrawUsage);
     sphereGeometry.setAttribute(columns[i], a);
   });
@@ -187,7 +192,8 @@ function upload(): void {
   // buffer it has rather than making a new one), the live range only.
   refreshViews().forEach((view, i) => {
     const a = sphereGeometry.getAttribute(columns[i]) as THREE.InstancedBufferAttribute;
-    a.array = view;
+    if (engine.shared) copies[i].set(view.subarray(0, n));
+    else a.array = view;
     a.clearUpdateRanges();
     a.addUpdateRange(0, n);
     a.needsUpdate = true;
@@ -410,7 +416,7 @@ function frame(now: number): void {
     const s = JSON.parse(world.stats()) as { time: number; dt: number; pressureIterations: number; densityError: number };
     const ms = median(stepTimes);
     infoEl.textContent =
-      `${world.name()}: ${world.size()} particles` + (world.leftOut() > 0 ? ` (${world.leftOut()} inside solids left out)` : '') +
+      `${world.name()}: ${world.size()} particles on ${world.threads()} thread${world.threads() > 1 ? 's' : ''}` + (world.leftOut() > 0 ? ` (${world.leftOut()} inside solids left out)` : '') +
       `, t = ${s.time.toFixed(3)} s, dt = ${(s.dt * 1000).toFixed(2)} ms, ${s.pressureIterations} iterations, ` +
       `density error ${(s.densityError * 100).toFixed(3)}%; step ${ms.toFixed(1)} ms (${ms > 0 ? (1000 / ms).toFixed(0) : '-'} steps/s, ` +
       `${ms > 0 ? ((s.dt * 1000) / ms).toFixed(2) : '-'}x real time); colour ${colourRange.lo.toPrecision(4)} .. ${colourRange.hi.toPrecision(4)}`;
@@ -426,6 +432,8 @@ requestAnimationFrame(frame);
 interface Hooks {
   ready: boolean;
   world: typeof world;
+  /** The threads each world steps on (the threaded module when more than 1). */
+  threads: number;
   /** n time steps (the page's own loop); '' or the first error. */
   step(n: number): string;
   /** n scene frames (1 / fps seconds each); '' or the first error. */
@@ -451,6 +459,7 @@ interface Hooks {
 (window as unknown as { __studio: Hooks }).__studio = {
   ready: true,
   world,
+  threads: engine.threads,
   step: (n) => repeatSteps(n, () => advance(() => world.step())),
   frames: (n) => repeatSteps(n, () => advance(() => world.frame())),
   show: showScene,

@@ -153,6 +153,8 @@ export interface FluidWorld extends EmbindObject {
    *  dragged towards the velocity (vx, vy, vz) m/s at rate per second; strength and rate 0 let go. */
   push(x: number, y: number, z: number, radius: number, strength: number, vx: number, vy: number, vz: number, rate: number): void;
   size(): number;
+  /** The threads the fluid's loops run on (1 in the single-threaded module, whatever the scene asks). */
+  threads(): number;
   capacity(): number;
   leftOut(): number;
   radius(): number;

@@ -478,6 +478,39 @@ test('the fluid page runs a dam break until the water settles level inside its t
   await page.close();
 });
 
+test('the fluid page steps on two threads in the threaded module, to the bits of one thread', async () => {
+  // The page is cross-origin isolated (vite.config.ts), so ?threads=2 loads public/mt/'s module;
+  // ?threads=1 the single-threaded engine. The engine's threads split every pass by particle and
+  // add per-particle sums in the same order, so both must give the same positions bit for bit.
+  const run = async (threads) => {
+    const { page, problems } = await open(`fluid.html?autoplay=0&scene=dam-break&radius=0.006&threads=${threads}`);
+    const r = await page.evaluate(`(() => {
+      const fluidState = ${fluidState.toString()};
+      const error = window.__studio.step(60);
+      return { error, threads: window.__studio.world.threads(), isolated: crossOriginIsolated, ...fluidState() };
+    })()`);
+    const drawn = await page.evaluate(() => { window.__studio.render(); return window.__studio.drawnMatchesWorld(); });
+    assert.deepEqual(problems, []);
+    await page.close();
+    return { ...r, drawn };
+  };
+  const [one, two] = [await run(1), await run(2)];
+  assert.equal(two.isolated, true);
+  assert.equal(one.threads, 1);
+  assert.equal(two.threads, 2, 'the engine runs on two threads (the threaded module loaded)');
+  assert.equal(one.error, '');
+  assert.equal(two.error, '');
+  assert.ok(two.n > 500, `${two.n} particles`);
+  assert.equal(two.n, one.n);
+  assert.equal(two.drawn, true, 'the spheres drawn from the shared memory are the fluid\'s particles');
+  const moved = two.speed.filter((v) => v > 0.05).length;
+  assert.ok(moved > two.n / 10, `the column collapses (${moved} particles faster than 5 cm/s)`);
+  for (const k of ['x', 'y', 'z']) {
+    const differ = two[k].findIndex((v, i) => !Object.is(v, one[k][i]));
+    assert.equal(differ, -1, `${k} of particle ${differ}: ${two[k][differ]} on two threads, ${one[k][differ]} on one`);
+  }
+});
+
 test('every fluid scene runs with each solver, kernel and neighbour structure and draws every particle', async () => {
   const { page, problems } = await open('fluid.html?autoplay=0&radius=0.006');
   for (const name of ['dam-break', 'double-dam-break', 'drop-into-pool', 'pour-over-obstacle']) {

@@ -109,6 +109,10 @@ struct FluidDesc {
   float max_speed = 200.0F;
   /// Threads for the parallel loops (1: the caller's only).
   int threads = 1;
+  /// A task system to run the parallel loops on instead (not owned; it must outlive the fluid), for
+  /// callers that keep one for many fluids: the studio's threaded wasm module, whose page thread
+  /// must not join threads. `threads` is then ignored. Any thread count gives the same bits.
+  TaskSystem* tasks = nullptr;
   /// At most this many fluid particles.
   std::uint32_t capacity = 1U << 20U;
 };
