@@ -334,7 +334,10 @@ Status Fluid::add_boundary(const TriangleMesh& mesh, const BoundaryDesc& desc) {
   if (mesh.area() / (static_cast<double>(spacing) * spacing) > 2.0e7) {
     return fail("the mesh's area (" + to_text(mesh.area()) + " m^2) needs over 2e7 boundary particles at this spacing");
   }
-  auto grid = TriangleGrid::build(mesh);
+  // Cells of the kernel's support: a step moves a particle less than that, so its segment covers at
+  // most 8 cells, and only cells near the walls list triangles (with the default cell, about two mean
+  // edges, a tank's dozen large triangles all sit in the few cells every particle visits).
+  auto grid = TriangleGrid::build(mesh, s_->h);
   if (!grid) return tl::unexpected(grid.error());
   // Boundary particles in layers behind the surface (outside a container, inside an obstacle), at
   // depths sb/2, 3 sb/2, ... for as far as the kernel reaches: the fluid's lattice continued into the
