@@ -87,7 +87,9 @@ int hydrostatic(int layers, int footprint, double seconds, float tolerance, floa
   if (!fluid->add_boundary(box_mesh(glm::vec3(0.0F), glm::vec3(width, 1.2F * height, width)), tank)) return 2;
   if (!fluid->add_block(glm::vec3(0.0F), glm::vec3(width, height, width))) return 2;
   const double expected = d.rest_density * std::fabs(d.gravity.y) * (height - d.particle_radius);
-  std::printf("t,mean_speed,bottom_pressure_ratio,mean_density,height,pressure_iterations\n");
+  // The divergence solve's stiffness is pressure too (the velocity it removes is the one the density
+  // solve left): its share of the bottom layer's, in the same units, beside the density solve's.
+  std::printf("t,mean_speed,bottom_pressure_ratio,bottom_divergence_pressure_ratio,mean_density,height,pressure_iterations\n");
   const int reports = static_cast<int>(std::lround(seconds / 0.25));
   for (int k = 1; k <= reports; ++k) {
     if (auto ok = fluid->advance(0.25); !ok) {
@@ -95,7 +97,8 @@ int hydrostatic(int layers, int footprint, double seconds, float tolerance, floa
       return 3;
     }
     const auto& st = fluid->store();
-    double speed = 0.0, bottom = 0.0, rho = 0.0, top = 0.0;
+    double speed = 0.0, bottom = 0.0, bottom_div = 0.0, rho = 0.0, top = 0.0;
+    const int div_column = st.find_column("dfsph_divergence_stiffness");
     int count = 0;
     for (std::size_t i = 0; i < st.size(); ++i) {
       speed += std::hypot(st.column(Column::VelocityX)[i], st.column(Column::VelocityY)[i], st.column(Column::VelocityZ)[i]);
@@ -104,11 +107,16 @@ int hydrostatic(int layers, int footprint, double seconds, float tolerance, floa
       top = std::max<double>(top, y);
       if (y < s) {
         bottom += fluid->pressure()[i];
+        if (div_column >= 0) {
+          const double r = fluid->density()[i];
+          bottom_div += st.column_data(static_cast<std::size_t>(div_column))[i] * r * r / d.rest_density;
+        }
         ++count;
       }
     }
     const double n = static_cast<double>(st.size());
-    std::printf("%.2f,%.6f,%.4f,%.3f,%.5f,%d\n", 0.25 * k, speed / n, bottom / std::max(count, 1) / expected, rho / n,
+    std::printf("%.2f,%.6f,%.4f,%.4f,%.3f,%.5f,%d\n", 0.25 * k, speed / n, bottom / std::max(count, 1) / expected,
+                bottom_div / std::max(count, 1) / expected, rho / n,
                 top + d.particle_radius, fluid->stats().pressure_iterations);
     std::fflush(stdout);
   }

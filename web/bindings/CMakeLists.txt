@@ -6,8 +6,19 @@ if(KINEMA_WASM_THREADS)
   # The studio's fluid page on a cross-origin isolated page: the fluid bindings alone, on threads.
   # A pool of 3 workers is started with the module (a thread started later would need the browser's
   # event loop, which a blocked caller never returns to), so a world takes at most 4 threads.
-  add_executable(kinema_fluid_mt fluid_bindings.cpp)
-  target_link_libraries(kinema_fluid_mt PRIVATE kinema::sph)
+  # Built from the sources the fluid needs (core, the particle store, sph), not by linking kinema::sph:
+  # its dependencies (particles, anim with tinygltf, curve) would be compiled a second time, with
+  # atomics, for nothing the fluid calls (about 5 minutes of the CI's 2 cores).
+  set(_fluid_sources fluid_bindings.cpp ${PROJECT_SOURCE_DIR}/src/particles/store.cpp)
+  foreach(_lib kinema_core kinema_sph)
+    get_target_property(_src ${_lib} SOURCES)
+    get_target_property(_dir ${_lib} SOURCE_DIR)
+    list(TRANSFORM _src PREPEND ${_dir}/)
+    list(APPEND _fluid_sources ${_src})
+  endforeach()
+  add_executable(kinema_fluid_mt ${_fluid_sources})
+  target_include_directories(kinema_fluid_mt PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(kinema_fluid_mt PRIVATE kinema_settings kinema_third_party)
   set_target_properties(kinema_fluid_mt PROPERTIES SUFFIX ".mjs" RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/web)
   target_link_options(kinema_fluid_mt PRIVATE --bind -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createKinemaFluid
                       -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=web,worker,node -sFILESYSTEM=0 -sPTHREAD_POOL_SIZE=3

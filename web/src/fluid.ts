@@ -174,8 +174,9 @@ function refreshViews(): Float32Array[] {
 }
 
 // After a load: one instance attribute per column, sized to the fluid's capacity.
-// With the threaded engine the columns live in shared memory, which WebGL does not read from:
-// the page draws copies of them instead (8 columns of 10 k floats a frame).
+// With the threaded engine the columns live in shared memory, whose views WebGL's spec allows
+// (since 2017) but browsers have not always taken: the page draws copies of them instead (8 columns
+// of 10 k floats a frame).
 let copies: Float32Array[] = [];
 function bindColumns(): void {
   copies = engine.shared ? refreshViews().map((view) => new Float32Array(view.length)) : [];
