@@ -12,8 +12,9 @@
 //     the gate took to open (0 by default; the issue allows up to 0.2).
 //   kinema_sph_validation hydrostatic [LAYERS] [--seconds S] [--footprint N] [--tolerance E]
 //     fills a tank N x N particles wide with LAYERS layers (default 100 x 10 x 10) and prints every
-//     0.25 s the mean speed, the pressure averaged over the bottom layer against rho0 g (H - r), the
-//     mean density and the fluid's height (its volume, as the tank's section is fixed).
+//     0.25 s the mean speed, the pressure averaged over the bottom layer against rho0 g (H - r) (and
+//     over the steps of the report's last 0.05 s; the divergence solve's share beside it), the mean
+//     density and the fluid's height (its volume, as the tank's section is fixed).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -91,33 +92,56 @@ int hydrostatic(int layers, int footprint, double seconds, float tolerance, floa
   // solve left): its share of the bottom layer's, in the same units, beside the density solve's.
   std::printf("t,mean_speed,bottom_pressure_ratio,bottom_divergence_pressure_ratio,mean_density,height,pressure_iterations\n");
   const int reports = static_cast<int>(std::lround(seconds / 0.25));
+  // The bottom layer's mean pressure (the density solve's, and the divergence solve's beside it).
+  const int div_column = fluid->store().find_column("dfsph_divergence_stiffness");
+  const auto bottom_layer = [&](double& p, double& p_div) {
+    const auto& st = fluid->store();
+    int count = 0;
+    p = p_div = 0.0;
+    for (std::size_t i = 0; i < st.size(); ++i) {
+      if (st.column(Column::PositionY)[i] >= s) continue;
+      p += fluid->pressure()[i];
+      if (div_column >= 0) {
+        const double r = fluid->density()[i];
+        p_div += st.column_data(static_cast<std::size_t>(div_column))[i] * r * r / d.rest_density;
+      }
+      ++count;
+    }
+    p /= std::max(count, 1) * expected;
+    p_div /= std::max(count, 1) * expected;
+  };
   for (int k = 1; k <= reports; ++k) {
-    if (auto ok = fluid->advance(0.25); !ok) {
+    // To 0.05 s before the report, then CFL steps (none shortened to land) past it, the pressures
+    // averaged over those steps: one step's pressure includes its density correction, which grows as
+    // 1 / dt^2, so a single (and a short landing) step reads high or low.
+    const double report = 0.25 * k;
+    if (auto ok = fluid->advance(report - 0.05 - fluid->stats().time); !ok) {
       std::fprintf(stderr, "%s\n", ok.error().message.c_str());
       return 3;
     }
+    double bottom = 0.0, bottom_div = 0.0;
+    int steps = 0;
+    while (fluid->stats().time < report - 1.0e-9) {
+      if (auto ok = fluid->step(); !ok) {
+        std::fprintf(stderr, "%s\n", ok.error().message.c_str());
+        return 3;
+      }
+      double p = 0.0, p_div = 0.0;
+      bottom_layer(p, p_div);
+      bottom += p;
+      bottom_div += p_div;
+      ++steps;
+    }
     const auto& st = fluid->store();
-    double speed = 0.0, bottom = 0.0, bottom_div = 0.0, rho = 0.0, top = 0.0;
-    const int div_column = st.find_column("dfsph_divergence_stiffness");
-    int count = 0;
+    double speed = 0.0, rho = 0.0, top = 0.0;
     for (std::size_t i = 0; i < st.size(); ++i) {
       speed += std::hypot(st.column(Column::VelocityX)[i], st.column(Column::VelocityY)[i], st.column(Column::VelocityZ)[i]);
       rho += fluid->density()[i];
-      const float y = st.column(Column::PositionY)[i];
-      top = std::max<double>(top, y);
-      if (y < s) {
-        bottom += fluid->pressure()[i];
-        if (div_column >= 0) {
-          const double r = fluid->density()[i];
-          bottom_div += st.column_data(static_cast<std::size_t>(div_column))[i] * r * r / d.rest_density;
-        }
-        ++count;
-      }
+      top = std::max<double>(top, st.column(Column::PositionY)[i]);
     }
     const double n = static_cast<double>(st.size());
-    std::printf("%.2f,%.6f,%.4f,%.4f,%.3f,%.5f,%d\n", 0.25 * k, speed / n, bottom / std::max(count, 1) / expected,
-                bottom_div / std::max(count, 1) / expected, rho / n,
-                top + d.particle_radius, fluid->stats().pressure_iterations);
+    std::printf("%.3f,%.6f,%.4f,%.4f,%.3f,%.5f,%d\n", fluid->stats().time, speed / n, bottom / std::max(steps, 1),
+                bottom_div / std::max(steps, 1), rho / n, top + d.particle_radius, fluid->stats().pressure_iterations);
     std::fflush(stdout);
   }
   return 0;
