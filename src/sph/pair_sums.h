@@ -1,10 +1,14 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: Kinema contributors
+#pragma once
 // The sums over a particle's neighbour pairs that DFSPH's solves repeat a few dozen times a step.
 // Each pair's kernel gradient is stored as three float columns (gx, gy, gz: the pairs of particle i
 // from its start on) and the neighbours' values are gathered by index. The pairs go four at a time
 // in vector lanes (GCC and clang vector extensions: SSE natively, SIMD128 in wasm), lane k taking
 // pairs k, k + 4, ..., and the lanes are added last as (0 + 2) + (1 + 3); every operation is the same
 // natively and in wasm (no contraction to fused multiply-adds), so both give the same bits. On the
-// studio's dam break this is 1.28x per step against adding the pairs one at a time (docs/benchmarks.md).
+// studio's dam break this is 1.18x per step natively and 1.45x in wasm against adding the pairs one at a
+// time (docs/benchmarks.md).
 #include <cstddef>
 #include <cstdint>
 
@@ -20,7 +24,7 @@ inline float lanes_sum(f4 v) { return (v[0] + v[2]) + (v[1] + v[3]); }
 
 /// sum_q (xi + x[j_q]) (gx_q, gy_q, gz_q) over the c pairs.
 inline void gather_sum_scale(const std::uint32_t* j, const float* gx, const float* gy, const float* gz, std::size_t c, const float* x,
-                              float xi, float& sx, float& sy, float& sz) {
+                             float xi, float& sx, float& sy, float& sz) {
   f4 tx = {0, 0, 0, 0}, ty = tx, tz = tx;
   std::size_t q = 0;
   for (; q + 4 <= c; q += 4) {
@@ -43,7 +47,7 @@ inline void gather_sum_scale(const std::uint32_t* j, const float* gx, const floa
 /// sum_q (u_i - u_j) . g_q over the c pairs, u by components: the difference first, so a uniform
 /// field gives exactly 0.
 inline float gather_difference_dot(const std::uint32_t* j, const float* gx, const float* gy, const float* gz, std::size_t c,
-                                    const float* ux, const float* uy, const float* uz, float uix, float uiy, float uiz) {
+                                   const float* ux, const float* uy, const float* uz, float uix, float uiy, float uiz) {
   f4 t = {0, 0, 0, 0};
   std::size_t q = 0;
   for (; q + 4 <= c; q += 4) {

@@ -179,8 +179,9 @@ function refreshViews(): Float32Array[] {
 // of 10 k floats a frame).
 let copies: Float32Array[] = [];
 function bindColumns(): void {
-  copies = engine.shared ? refreshViews().map((view) => new Float32Array(view.length)) : [];
-  refreshViews().forEach((view, i) => {
+  const views = refreshViews();
+  copies = engine.shared ? views.map((view) => new Float32Array(view.length)) : [];
+  views.forEach((view, i) => {
     const a = new THREE.InstancedBufferAttribute(engine.shared ? copies[i] : view, 1);
     a.setUsage(THREE.DynamicDrawUsage);
     sphereGeometry.setAttribute(columns[i], a);
