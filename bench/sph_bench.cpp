@@ -196,6 +196,21 @@ BENCHMARK_CAPTURE(Structure, octree_sorted, NeighbourStructure::Octree, true)->A
 BENCHMARK(NanoflannDirect)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.5);
 BENCHMARK(CountingSortGrid)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.5);
 
+// What one parallel loop costs beyond its work: a loop of 10 chunks of 1024 trivial items (the size
+// of the fluid's loops at the studio's 10 k particles), the pool's threads woken, the caller waiting
+// for the last chunk. The fluid runs a few hundred such loops a step.
+void ParallelForLatency(benchmark::State& state) {
+  TaskSystem tasks(static_cast<int>(state.range(0)));
+  std::vector<float> data(10240, 1.0F);
+  for (auto _ : state) {
+    tasks.parallel_for(data.size(), 1024, [&](std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i) data[i] = data[i] * 0.5F + 0.5F;
+    });
+    benchmark::DoNotOptimize(data.data());
+  }
+}
+BENCHMARK(ParallelForLatency)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMicrosecond)->UseRealTime();
+
 // A solver step in a dam break: a column (square section, twice as high as wide) collapsing in a
 // tank, the first 20 steps (the column at rest, its pressure building) run before timing; each
 // iteration is one time step of the CFL condition. Reports particle-steps per second, the simulated

@@ -84,7 +84,7 @@ int run_fluid(const RunOptions& o) {
   const auto format = o.format == "vtk" ? sph::FluidFrameFormat::Vtk : sph::FluidFrameFormat::Ply;
   const bool bar = isatty(STDERR_FILENO) != 0;
   const auto start = std::chrono::steady_clock::now();
-  double error_sum = 0.0, iterations = 0.0;
+  double error_sum = 0.0, iterations = 0.0, div_iterations = 0.0;
   float error_max = 0.0F;
   std::uint64_t last_steps = 0;
   for (int f = 0; f < frames; ++f) {
@@ -96,6 +96,7 @@ int run_fluid(const RunOptions& o) {
     error_sum += s.density_error;
     error_max = std::max(error_max, s.density_error);
     iterations += s.pressure_iterations;
+    div_iterations += s.divergence_iterations;
     last_steps = s.steps;
     if (!o.out.empty()) {
       char name[64];
@@ -119,6 +120,7 @@ int run_fluid(const RunOptions& o) {
   summary["meanDensityError"] = error_sum / std::max(frames, 1);
   summary["maxDensityError"] = error_max;
   summary["meanPressureIterations"] = iterations / std::max(frames, 1);
+  summary["meanDivergenceIterations"] = div_iterations / std::max(frames, 1);
   summary["collisions"] = run->fluid().stats().collisions;
   summary["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!o.out.empty()) {

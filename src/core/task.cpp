@@ -13,6 +13,7 @@
 #define KINEMA_HAS_THREADS 0
 #else
 #define KINEMA_HAS_THREADS 1
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <thread>
@@ -30,7 +31,7 @@ struct Job {
   std::size_t grain = 1;
   std::size_t chunks = 0;
   std::atomic<std::size_t> next{0};
-  std::size_t done = 0;  // chunks finished; guarded by the pool's mutex
+  std::atomic<std::size_t> done{0};  // chunks finished
   std::mutex error_mutex;
   std::exception_ptr error;
 
@@ -53,12 +54,24 @@ struct Job {
 };
 
 #if KINEMA_HAS_THREADS
+// A hint to the core that this thread is spinning (natively x86's pause; nothing in wasm).
+inline void cpu_relax() noexcept {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
+
+// How long a worker spins for the next loop before it sleeps on the condition variable. The fluid's
+// solvers run a few hundred short loops a step with little serial work between them; waking a
+// sleeping thread takes tens of microseconds (a futex natively, Atomics.wait in a wasm worker), as
+// long as a small loop's work.
+constexpr std::chrono::microseconds kSpinFor{200};
+
 // The caller's lock of the pool: natively a plain lock; in wasm a spin on try_lock, since a
 // contended lock waits on a futex, which the page's thread must not do.
 std::lock_guard<std::mutex> caller_lock(std::mutex& m) {
 #if defined(__EMSCRIPTEN_PTHREADS__)
-  while (!m.try_lock()) {
-  }
+  while (!m.try_lock()) cpu_relax();
 #else
   m.lock();
 #endif
@@ -69,46 +82,76 @@ std::lock_guard<std::mutex> caller_lock(std::mutex& m) {
 }  // namespace
 
 #if KINEMA_HAS_THREADS
+// The job is published through atomics: the caller stores it and bumps `generation`; a worker
+// counts itself `active` before it loads the job, and the caller clears the job before it waits for
+// `active` to reach zero, so (all sequentially consistent) no worker can hold a job that has gone.
+// The mutex and condition variable are for sleeping only: a worker that has spun kSpinFor without a
+// new generation counts itself a sleeper and waits; the caller notifies only when there are any.
 struct TaskSystem::Pool {
   std::vector<std::thread> workers;
   std::mutex mutex;
   std::condition_variable wake;
-  std::condition_variable finished;
-  Job* job = nullptr;
-  int active = 0;  // workers inside job->work(); the job must outlive them
-  std::uint64_t generation = 0;
-  bool stop = false;
+  std::atomic<Job*> job{nullptr};
+  std::atomic<std::uint64_t> generation{0};
+  std::atomic<int> active{0};
+  std::atomic<int> sleepers{0};
+  std::atomic<bool> stop{false};
 
   explicit Pool(int worker_count) {
     for (int i = 0; i < worker_count; ++i) workers.emplace_back([this] { loop(); });
   }
   ~Pool() {
     {
-      std::lock_guard<std::mutex> lock(mutex);
-      stop = true;
+      const std::lock_guard<std::mutex> lock = caller_lock(mutex);
+      stop.store(true);
     }
     wake.notify_all();
     for (auto& w : workers) w.join();
   }
+  void publish(Job* j) {
+    job.store(j);
+    generation.fetch_add(1);
+    if (sleepers.load() > 0) {
+      { const std::lock_guard<std::mutex> lock = caller_lock(mutex); }
+      wake.notify_all();
+    }
+  }
+  // Called by the caller once its own work() is over: waits until every chunk is done and no
+  // worker is left inside the job.
+  void retire(Job& j) {
+    for (unsigned spins = 0; j.done.load() != j.chunks; ++spins) {
+      cpu_relax();
+#if !defined(__EMSCRIPTEN_PTHREADS__)
+      if (spins > 4096) std::this_thread::yield();
+#endif
+    }
+    job.store(nullptr);
+    while (active.load() != 0) cpu_relax();
+  }
   void loop() {
     std::uint64_t seen = 0;
     for (;;) {
-      Job* current = nullptr;
-      {
+      std::uint64_t g = generation.load();
+      if (g == seen && !stop.load()) {
+        const auto until = std::chrono::steady_clock::now() + kSpinFor;
+        for (unsigned spins = 1; g == seen && !stop.load(); ++spins) {
+          cpu_relax();
+          g = generation.load();
+          if (spins % 64 == 0 && std::chrono::steady_clock::now() > until) break;
+        }
+      }
+      if (g == seen && !stop.load()) {
         std::unique_lock<std::mutex> lock(mutex);
-        wake.wait(lock, [&] { return stop || (job != nullptr && generation != seen); });
-        if (stop) return;
-        seen = generation;
-        current = job;
-        ++active;
+        sleepers.fetch_add(1);
+        wake.wait(lock, [&] { return stop.load() || generation.load() != seen; });
+        sleepers.fetch_sub(1);
+        g = generation.load();
       }
-      const std::size_t ran = current->work();
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        current->done += ran;
-        --active;
-      }
-      finished.notify_all();
+      if (stop.load()) return;
+      seen = g;
+      active.fetch_add(1);
+      if (Job* current = job.load()) current->done.fetch_add(current->work());
+      active.fetch_sub(1);
     }
   }
 };
@@ -148,33 +191,9 @@ void TaskSystem::parallel_for(std::size_t count, std::size_t grain, const RangeF
   job.chunks = (count + grain - 1) / grain;
 #if KINEMA_HAS_THREADS
   if (pool_ && job.chunks > 1) {
-    {
-      const std::lock_guard<std::mutex> lock = caller_lock(pool_->mutex);
-      pool_->job = &job;
-      ++pool_->generation;
-    }
-    pool_->wake.notify_all();
-    const std::size_t ran = job.work();
-#if defined(__EMSCRIPTEN_PTHREADS__)
-    // The caller is usually the page's thread, which must not wait on a futex (Emscripten warns,
-    // and spins there anyway): it spins itself until the workers are out of the job, checking under
-    // the lock so that none can pick the job up after it is gone.
-    bool first = true;
-    for (;;) {
-      const std::lock_guard<std::mutex> lock = caller_lock(pool_->mutex);
-      if (first) job.done += ran;
-      first = false;
-      if (pool_->active == 0 && job.done == job.chunks) {
-        pool_->job = nullptr;
-        break;
-      }
-    }
-#else
-    std::unique_lock<std::mutex> lock(pool_->mutex);
-    job.done += ran;
-    pool_->finished.wait(lock, [&] { return pool_->active == 0 && job.done == job.chunks; });
-    pool_->job = nullptr;
-#endif
+    pool_->publish(&job);
+    job.done.fetch_add(job.work());
+    pool_->retire(job);
   } else {
     job.work();
   }

@@ -112,6 +112,10 @@ struct Fluid::State {
   std::vector<std::size_t> pair_start;  // DFSPH: where each particle's pairs begin in pgx, pgy, pgz
   std::vector<float> pgx, pgy, pgz;     // and each pair's kernel gradient, grad W_ij, by component
   std::vector<double> partial;  // per chunk
+  struct Sums2Max {  // two sums and a maximum over a chunk
+    double a = 0.0, b = 0.0, m = 0.0;
+  };
+  std::vector<Sums2Max> partial3;  // per chunk
   StepStats stats;
   glm::vec3 push_centre{0.0F};
   float push_radius = 0.0F, push_strength = 0.0F;
@@ -150,6 +154,20 @@ struct Fluid::State {
   template <class Fn>
   double max(const Fn& fn) {
     return reduce(fn, [](double a, double b) { return std::max(a, b); });
+  }
+  // Two sums and a maximum from one loop: fn(begin, end) -> Sums2Max, combined in chunk order.
+  template <class Fn>
+  Sums2Max sums2_max(const Fn& fn) {
+    const std::size_t n = store.size();
+    partial3.assign((n + kGrain - 1) / kGrain, Sums2Max{});
+    detail::for_chunks(pool(), n, kGrain, [&](std::size_t c, std::size_t b, std::size_t e) { partial3[c] = fn(b, e); });
+    Sums2Max acc;
+    for (const Sums2Max& p : partial3) {
+      acc.a += p.a;
+      acc.b += p.b;
+      acc.m = std::max(acc.m, p.m);
+    }
+    return acc;
   }
 
   Status prepare_boundary();
@@ -581,19 +599,6 @@ Status Fluid::State::run_step(const K& k) {
   const auto rib = [&](std::size_t i, std::uint32_t b) { return glm::vec3(px[i] - BX[b], py[i] - BY[b], pz[i] - BZ[b]); };
   const auto vel = [&](std::size_t i) { return glm::vec3(vx[i], vy[i], vz[i]); };
 
-  // Density, normalised: rho_i / rho0 = V (W(0) + sum_j W_ij) + sum_b V_b W_ib.
-  each([&](std::size_t, std::size_t b, std::size_t e) {
-    for (std::size_t i = b; i < e; ++i) {
-      float s = k.w_zero();
-      for (const std::uint32_t j : fluid_nb.of(static_cast<std::uint32_t>(i))) s += k.w(rij(i, j));
-      s *= V;
-      if (has_boundary) {
-        for (const std::uint32_t j : boundary_nb.of(static_cast<std::uint32_t>(i))) s += BV[j] * k.w(rib(i, j));
-      }
-      rho[i] = s * rho0;
-    }
-  });
-
   const bool dfsph = d.solver == Solver::DfsphBender2015;
   const glm::vec3 g = d.gravity;
   // The walls. A boundary particle stands for fluid at the pressure its fluid neighbour i would see
@@ -607,34 +612,8 @@ Status Fluid::State::run_step(const K& k) {
   // and near rest (below).
   // Fading from full at rest to none at a gravity wave's speed at the kernel's scale, sqrt(g h).
   const float calm_speed = std::sqrt(glm::length(g) * h);
-  if (has_boundary) {
-    each([&](std::size_t, std::size_t b, std::size_t e) {
-      for (std::size_t i = b; i < e; ++i) {
-        glm::vec3 gs(0.0F), hs(0.0F);
-        for (const std::uint32_t j : boundary_nb.of(static_cast<std::uint32_t>(i))) {
-          const glm::vec3 x = rib(i, j);
-          const glm::vec3 gw = BV[j] * k.grad(x);
-          gs += gw;
-          hs -= glm::dot(g, x) * gw;
-        }
-        gbx[i] = gs.x;
-        gby[i] = gs.y;
-        gbz[i] = gs.z;
-        // In the bulk only, and faded out with speed: the term stands for the hydrostatic part of the
-        // wall's pressure, which is what matters near rest; switched on and off in a fast film along
-        // a floor it pumps energy into it (the dam break's front ran at 3.7 m/s, past the inviscid
-        // limit 2 sqrt(g 2a) = 2.8 m/s).
-        const float wgt = rho[i] >= kBulk * rho0 ? std::max(0.0F, 1.0F - glm::length(vel(i)) / calm_speed) : 0.0F;
-        hbx[i] = wgt * hs.x;
-        hby[i] = wgt * hs.y;
-        hbz[i] = wgt * hs.z;
-      }
-    });
-  } else {
-    for (auto* v : {&gbx, &gby, &gbz, &hbx, &hby, &hbz}) std::fill(v->begin(), v->end(), 0.0F);
-  }
-  const auto gb = [&](std::size_t i) { return glm::vec3(gbx[i], gby[i], gbz[i]); };
-  // DFSPH reads every pair's kernel gradient in each of its few dozen passes: computed once per step.
+  // DFSPH reads every pair's kernel gradient in each of its few dozen passes: computed once per step,
+  // each particle's pairs from pair_start[i] on.
   if (dfsph) {
     pair_start.resize(n + 1);
     std::size_t total = 0;
@@ -644,19 +623,71 @@ Status Fluid::State::run_step(const K& k) {
     }
     pair_start[n] = total;
     for (auto* v : {&pgx, &pgy, &pgz}) v->resize(total);
-    each([&](std::size_t, std::size_t b, std::size_t e) {
-      for (std::size_t i = b; i < e; ++i) {
-        const auto nb = fluid_nb.of(static_cast<std::uint32_t>(i));
+  }
+  // One pass, each particle reading its own pairs only: its density, its walls' sums and, for DFSPH,
+  // its pairs' kernel gradients and its factor (four passes would each walk every pair's positions
+  // again and, on threads, cost a wake-up and a wait).
+  each([&](std::size_t, std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) {
+      // Density, normalised: rho_i / rho0 = V (W(0) + sum_j W_ij) + sum_b V_b W_ib.
+      // With DFSPH the same loop stores the pairs' gradients, g_i = sum_j V grad W_ij and
+      // sum_j |V grad W_ij|^2 (for the factor, below).
+      const auto nb = fluid_nb.of(static_cast<std::uint32_t>(i));
+      float s = k.w_zero();
+      glm::vec3 gf(0.0F);
+      float s2 = 0.0F;
+      if (dfsph) {
         const std::size_t at = pair_start[i];
         for (std::size_t q = 0; q < nb.size(); ++q) {
-          const glm::vec3 gw = k.grad(rij(i, nb[q]));
+          const glm::vec3 x = rij(i, nb[q]);
+          s += k.w(x);
+          const glm::vec3 gw = k.grad(x);
           pgx[at + q] = gw.x;
           pgy[at + q] = gw.y;
           pgz[at + q] = gw.z;
+          const glm::vec3 gj = V * gw;
+          gf += gj;
+          s2 += glm::dot(gj, gj);
+        }
+      } else {
+        for (const std::uint32_t j : nb) s += k.w(rij(i, j));
+      }
+      s *= V;
+      glm::vec3 gs(0.0F), hs(0.0F);
+      float wgt = 0.0F;
+      if (has_boundary) {
+        for (const std::uint32_t j : boundary_nb.of(static_cast<std::uint32_t>(i))) {
+          const glm::vec3 x = rib(i, j);
+          s += BV[j] * k.w(x);
+          const glm::vec3 gw = BV[j] * k.grad(x);
+          gs += gw;
+          hs -= glm::dot(g, x) * gw;
         }
       }
-    });
-  }
+      rho[i] = s * rho0;
+      if (has_boundary) {
+        // In the bulk only, and faded out with speed: the term stands for the hydrostatic part of the
+        // wall's pressure, which is what matters near rest; switched on and off in a fast film along
+        // a floor it pumps energy into it (the dam break's front ran at 3.7 m/s, past the inviscid
+        // limit 2 sqrt(g 2a) = 2.8 m/s).
+        wgt = rho[i] >= kBulk * rho0 ? std::max(0.0F, 1.0F - glm::length(vel(i)) / calm_speed) : 0.0F;
+      }
+      gbx[i] = gs.x;
+      gby[i] = gs.y;
+      gbz[i] = gs.z;
+      hbx[i] = wgt * hs.x;
+      hby[i] = wgt * hs.y;
+      hbz[i] = wgt * hs.z;
+      if (dfsph) {
+        // Bender and Koschier 2015, eq. 11, with the mirrored walls: factor_i is the inverse diagonal
+        // of the pressure system below, 1 / (|g_i + 2 gb_i|^2 + sum_j |V grad W_ij|^2).
+        const glm::vec3 a = gf + 2.0F * gs;
+        const float total = glm::dot(a, a) + s2;
+        factor[i] = total > 1.0e-6F ? 1.0F / total : 0.0F;
+      }
+    }
+  });
+  const auto gb = [&](std::size_t i) { return glm::vec3(gbx[i], gby[i], gbz[i]); };
   // grad W_ij for particle i's q-th pair, x = x_i - x_j: stored by DFSPH, computed by the other solvers.
   const auto pair_grad = [&](std::size_t i, std::size_t q, const glm::vec3& x) {
     if (dfsph) {
@@ -678,26 +709,6 @@ Status Fluid::State::run_step(const K& k) {
                              fluid_nb.count(static_cast<std::uint32_t>(i)), x, x[i], out.x, out.y, out.z);
     return out;
   };
-  if (dfsph) {
-    // Bender and Koschier 2015, eq. 11, with the mirrored walls: factor_i is the inverse diagonal of
-    // the pressure system below, 1 / (|g_i + 2 gb_i|^2 + sum_j |V grad W_ij|^2) with g_i = sum_j V grad W_ij.
-    each([&](std::size_t, std::size_t b, std::size_t e) {
-      for (std::size_t i = b; i < e; ++i) {
-        glm::vec3 gf(0.0F);
-        float s = 0.0F;
-        for (std::size_t q = pair_start[i]; q < pair_start[i + 1]; ++q) {
-          const glm::vec3 gj = V * glm::vec3(pgx[q], pgy[q], pgz[q]);
-          gf += gj;
-          s += glm::dot(gj, gj);
-        }
-        const glm::vec3 w = gb(i);
-        const glm::vec3 a = gf + 2.0F * w;
-        const float total = glm::dot(a, a) + s;
-        factor[i] = total > 1.0e-6F ? 1.0F / total : 0.0F;
-      }
-    });
-  }
-
   // The rate of change of the normalised density at the current velocities (> 0 where compressing):
   // sum_j V (v_i - v_j) . grad W_ij, and the walls' mirror particles moving at -v_i (no-slip ghosts,
   // as Adami et al. mirror them), 2 v_i . gb_i. With the walls' pressure above this is the transpose
@@ -718,25 +729,25 @@ Status Fluid::State::run_step(const K& k) {
   };
   // The pressure-stiffness gradient (G x)_i = sum_j V (x_i + x_j) grad W_ij + x_i gb_i into tx, ty, tz:
   // the velocity change of stiffnesses x over a step dt is -dt G x.
+  const auto gradient_at = [&](std::size_t i, const float* x) { return pair_sum_scale(i, x) * V + (2.0F * x[i]) * gb(i); };
   const auto gradient = [&](const float* x) {
     each([&](std::size_t, std::size_t b, std::size_t e) {
       for (std::size_t i = b; i < e; ++i) {
-        const float xi = x[i];
-        const glm::vec3 u = pair_sum_scale(i, x) * V + (2.0F * xi) * gb(i);
+        const glm::vec3 u = gradient_at(i, x);
         tx[i] = u.x;
         ty[i] = u.y;
         tz[i] = u.z;
       }
     });
   };
-  // v -= dt G x, for every i.
+  // v -= dt G x, for every i (in one pass: G x reads x only).
   const auto apply_stiffness = [&](const float* x, float dt) {
-    gradient(x);
     each([&](std::size_t, std::size_t b, std::size_t e) {
       for (std::size_t i = b; i < e; ++i) {
-        vx[i] -= dt * tx[i];
-        vy[i] -= dt * ty[i];
-        vz[i] -= dt * tz[i];
+        const glm::vec3 u = gradient_at(i, x);
+        vx[i] -= dt * u.x;
+        vy[i] -= dt * u.y;
+        vz[i] -= dt * u.z;
       }
     });
   };
@@ -750,14 +761,18 @@ Status Fluid::State::run_step(const K& k) {
   // column L particles tall needs on the order of L^2 of them; conjugate gradients (preconditioned by
   // the factor) need on the order of L, at the same two neighbour passes per iteration.
   //
-  // out = D G in, at every particle.
+  // out = D G in, at every particle; returns in . out (the conjugate gradients' p . A p), summed in
+  // the same loop.
   const auto product = [&](const float* in, float* out) {
     gradient(in);
-    each([&](std::size_t, std::size_t b, std::size_t e) {
+    return sum([&](std::size_t b, std::size_t e) {
+      double s = 0.0;
       for (std::size_t i = b; i < e; ++i) {
         const glm::vec3 ui(tx[i], ty[i], tz[i]);
         out[i] = pair_difference_dot(i, tx.data(), ty.data(), tz.data()) * V + 2.0F * glm::dot(ui, gb(i));
+        s += static_cast<double>(in[i]) * out[i];
       }
+      return s;
     });
   };
   // Conjugate gradients on the active set, preconditioned by the factor. x holds the start (the warm
@@ -772,56 +787,50 @@ Status Fluid::State::run_step(const K& k) {
     float* Q = cg_q.data();
     float* AX = cg_ax.data();
     const std::uint8_t* act = active.data();
-    double rz = sum([&](std::size_t b, std::size_t e) {
-      double s = 0.0;
+    // The residual's mean and largest size, in density deviation.
+    double mean = 0.0, worst = 0.0;
+    const auto measure = [&](const Sums2Max& res) {
+      mean = res.b * scale / count;
+      worst = res.m * scale;
+    };
+    const Sums2Max start = sums2_max([&](std::size_t b, std::size_t e) {
+      Sums2Max s;
       for (std::size_t i = b; i < e; ++i) {
         R[i] = act[i] != 0 ? B[i] - AX[i] : 0.0F;
         P[i] = factor[i] * R[i];
-        s += static_cast<double>(R[i]) * P[i];
+        s.a += static_cast<double>(R[i]) * P[i];
+        s.b += std::fabs(R[i]);
+        s.m = std::max(s.m, static_cast<double>(std::fabs(R[i])));
       }
       return s;
     });
-    const auto mean_residual = [&] {
-      return sum([&](std::size_t b, std::size_t e) {
-               double s = 0.0;
-               for (std::size_t i = b; i < e; ++i) s += std::fabs(R[i]);
-               return s;
-             }) * scale / count;
-    };
-    const auto worst_residual = [&] {
-      return max([&](std::size_t b, std::size_t e) {
-               double m = 0.0;
-               for (std::size_t i = b; i < e; ++i) m = std::max(m, static_cast<double>(std::fabs(R[i])));
-               return m;
-             }) * scale;
-    };
-    // x += a P, A x += a Q, and the residual with it (on the active set).
+    measure(start);
+    double rz = start.a;
+    // x += a P, A x += a Q, and the residual with it (on the active set); returns the new r . z
+    // and measures the residual, in one loop (a loop costs the threads a wake-up and a wait).
     const auto update = [&](float a) {
-      return sum([&](std::size_t b, std::size_t e) {
-        double s = 0.0;
+      const Sums2Max res = sums2_max([&](std::size_t b, std::size_t e) {
+        Sums2Max s;
         for (std::size_t i = b; i < e; ++i) {
           x[i] += a * P[i];
           AX[i] += a * Q[i];
           if (act[i] != 0) R[i] -= a * Q[i];
-          s += static_cast<double>(R[i]) * factor[i] * R[i];
+          s.a += static_cast<double>(R[i]) * factor[i] * R[i];
+          s.b += std::fabs(R[i]);
+          s.m = std::max(s.m, static_cast<double>(std::fabs(R[i])));
         }
         return s;
       });
+      measure(res);
+      return res.a;
     };
-    const double initial = mean_residual();
-    double mean = initial;
+    const double initial = mean;
     int it = 0;
-    while (it < max_it && (it < min_it || mean > tol || worst_residual() > 10.0 * tol) && rz > 0.0) {
-      product(P, Q);
-      const double pq = sum([&](std::size_t b, std::size_t e) {
-        double s = 0.0;
-        for (std::size_t i = b; i < e; ++i) s += static_cast<double>(P[i]) * Q[i];  // P is 0 off the set
-        return s;
-      });
+    while (it < max_it && (it < min_it || mean > tol || worst > 10.0 * tol) && rz > 0.0) {
+      const double pq = product(P, Q);  // P is 0 off the set
       if (!(pq > 0.0)) break;
       const auto alpha = static_cast<float>(rz / pq);
       const double rz_next = update(alpha);
-      mean = mean_residual();
       if (mean > 2.0 * initial && initial > 0.0) {
         // Diverging: a system with no solution (a closed container filled with fluid that the kernel
         // sum calls compressed has nowhere to expand to). The last update is taken back.

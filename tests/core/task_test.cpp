@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <numeric>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 namespace kinema {
@@ -52,6 +54,39 @@ TEST(TaskSystem, RethrowsAnExceptionFromTheLoopBody) {
   std::atomic<int> n{0};
   tasks.parallel_for(10, 1, [&](std::size_t, std::size_t) { n.fetch_add(1); });
   EXPECT_EQ(n.load(), 10);
+}
+
+// Loops back to back (the workers catch each one while spinning) and loops after pauses longer than
+// the workers spin (they sleep and are woken): every chunk of every loop runs exactly once, and
+// nothing hangs.
+TEST(TaskSystem, RunsLoopsBackToBackAndAfterPauses) {
+  for (int threads : {2, 4}) {
+    TaskSystem tasks(threads);
+    std::vector<int> hits(64, 0);
+    for (int loop = 0; loop < 3000; ++loop) {
+      tasks.parallel_for(hits.size(), 1, [&](std::size_t b, std::size_t e) {
+        for (std::size_t i = b; i < e; ++i) ++hits[i];  // each index has one chunk: no race
+      });
+      if (loop % 500 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    for (std::size_t i = 0; i < hits.size(); ++i) ASSERT_EQ(hits[i], 3000) << "threads " << threads << " index " << i;
+  }
+}
+
+// Workers really take part: with four threads, a loop of chunks that each wait for the others to
+// start finishes only if at least two threads run chunks at once.
+TEST(TaskSystem, RunsChunksOnSeveralThreadsAtOnce) {
+  TaskSystem tasks(4);
+  std::atomic<int> started{0};
+  std::atomic<bool> overlapped{false};
+  tasks.parallel_for(4, 1, [&](std::size_t, std::size_t) {
+    started.fetch_add(1);
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    while (started.load() < 2 && std::chrono::steady_clock::now() < until) {
+    }
+    if (started.load() >= 2) overlapped.store(true);
+  });
+  EXPECT_TRUE(overlapped.load());
 }
 
 TEST(TaskSystem, ReportsItsThreadCount) {

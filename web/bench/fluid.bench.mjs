@@ -7,6 +7,8 @@
 // the threaded module; the time the page measures around each engine call). Prints a Markdown
 // table: median ms per step, particle-steps per second, and the simulated time per wall-clock second.
 //   node bench/fluid.bench.mjs [--native ../build/release/apps/kinema/kinema] [--chromium] [--steps 100]
+//     [--dist DIR] (the built studio Chromium loads; default web/dist: another build beside it, A/B)
+//     [--threads 1,2] (the page's thread counts)
 import { execFileSync, spawn } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
@@ -20,6 +22,8 @@ const here = path.dirname(fileURLToPath(import.meta.url));
 const steps = Number(option('--steps', 100));
 const nativePath = option('--native', '');
 const chromium = process.argv.includes('--chromium');
+const dist = option('--dist', 'dist');
+const pageThreads = String(option('--threads', '1,2')).split(',').map(Number);
 const scene = JSON.parse(fs.readFileSync(path.resolve(here, '../../scenes/fluid-dam-break.json'), 'utf8'));
 const solvers = [
   ['DFSPH, conjugate gradients', { solver: 'dfsph', linearSolver: 'cg' }],
@@ -72,7 +76,7 @@ if (nativePath) {
 if (chromium) {
   const { chromium: browser } = await import('playwright-core');
   const port = 8191;
-  const server = spawn(process.execPath, ['node_modules/vite/bin/vite.js', 'preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort'], {
+  const server = spawn(process.execPath, ['node_modules/vite/bin/vite.js', 'preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort', '--outDir', path.resolve(dist)], {
     cwd: path.resolve(here, '..'),
     stdio: 'ignore',
   });
@@ -86,7 +90,7 @@ if (chromium) {
     }
     const b = await browser.launch({ executablePath: '/usr/bin/chromium', headless: true, args: ['--no-sandbox', '--disable-gpu'] });
     // One thread (the single-threaded module) and two (the threaded one: the page is isolated).
-    for (const threads of [1, 2]) {
+    for (const threads of pageThreads) {
       const page = await b.newPage();
       await page.goto(`http://127.0.0.1:${port}/fluid.html?autoplay=0&scene=dam-break&threads=${threads}`);
       await page.waitForFunction(() => window.__studio?.ready === true, null, { timeout: 60000 });
