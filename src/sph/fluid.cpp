@@ -613,13 +613,14 @@ Status Fluid::State::run_step(const K& k) {
   // Fading from full at rest to none at a gravity wave's speed at the kernel's scale, sqrt(g h).
   const float calm_speed = std::sqrt(glm::length(g) * h);
   // DFSPH reads every pair's kernel gradient in each of its few dozen passes: computed once per step,
-  // each particle's pairs from pair_start[i] on.
+  // each particle's pairs from pair_start[i] on, padded to the vector lanes with zero gradients.
+  static_assert(NeighbourLists::kSlack >= 3, "the pair sums read up to three indices past a list");
   if (dfsph) {
     pair_start.resize(n + 1);
     std::size_t total = 0;
     for (std::size_t i = 0; i < n; ++i) {
       pair_start[i] = total;
-      total += fluid_nb.count(static_cast<std::uint32_t>(i));
+      total += detail::padded_pairs(fluid_nb.count(static_cast<std::uint32_t>(i)));
     }
     pair_start[n] = total;
     for (auto* v : {&pgx, &pgy, &pgz}) v->resize(total);
@@ -649,6 +650,7 @@ Status Fluid::State::run_step(const K& k) {
           gf += gj;
           s2 += glm::dot(gj, gj);
         }
+        for (std::size_t q = nb.size(); q < detail::padded_pairs(nb.size()); ++q) pgx[at + q] = pgy[at + q] = pgz[at + q] = 0.0F;
       } else {
         for (const std::uint32_t j : nb) s += k.w(rij(i, j));
       }

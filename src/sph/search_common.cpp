@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: Kinema contributors
 #include "sph/search_common.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -23,7 +24,8 @@ void NeighbourLists::join(TaskSystem* tasks) {
   std::vector<std::size_t> base(chunks + 1, 0);
   for (std::size_t c = 0; c < chunks; ++c) base[c + 1] = base[c] + chunk_len_[c];
   KINEMA_ASSERT(base[chunks] < (std::size_t{1} << 32U), "neighbour lists hold more than 2^32 entries");
-  indices_.resize(base[chunks]);
+  indices_.resize(base[chunks] + kSlack);
+  std::fill(indices_.end() - kSlack, indices_.end(), 0U);
   detail::for_chunks(tasks, chunks, 1, [&](std::size_t, std::size_t begin, std::size_t end) {
     for (std::size_t c = begin; c < end; ++c) {
       if (chunk_len_[c] != 0) std::memcpy(indices_.data() + base[c], chunks_[c].data(), chunk_len_[c] * sizeof(std::uint32_t));

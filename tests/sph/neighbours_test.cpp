@@ -70,6 +70,16 @@ void expect_same_as_brute_force(const Cloud& cloud, float radius, TaskSystem* ta
     search->find_all(lists, tasks);
     ASSERT_EQ(lists.size(), cloud.x.size());
     EXPECT_EQ(lists.total(), expected_lists.total()) << to_string(kind);
+    // total() counts the lists' entries only, and the last list may be read kSlack entries on (the
+    // fluid's pair sums go four at a time): zeros there.
+    std::uint64_t counted = 0;
+    for (std::uint32_t i = 0; i < lists.size(); ++i) counted += lists.count(i);
+    EXPECT_EQ(lists.total(), counted) << to_string(kind);
+    const std::uint32_t* end = nullptr;  // past the list that ends last in memory
+    for (std::uint32_t i = 0; i < lists.size(); ++i) end = std::max(end, lists.of(i).data() + lists.count(i));
+    if (end != nullptr) {
+      for (std::uint32_t k = 0; k < NeighbourLists::kSlack; ++k) EXPECT_EQ(end[k], 0U) << to_string(kind);
+    }
     const auto got = sorted_sets(lists);
     for (std::size_t i = 0; i < got.size(); ++i) ASSERT_EQ(got[i], expected[i]) << to_string(kind) << " point " << i;
   }

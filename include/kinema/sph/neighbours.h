@@ -47,7 +47,10 @@ class NeighbourLists {
   /// Queries answered.
   [[nodiscard]] std::uint32_t size() const noexcept { return static_cast<std::uint32_t>(count_.size()); }
   /// Neighbours in all lists.
-  [[nodiscard]] std::uint64_t total() const noexcept { return indices_.size(); }
+  [[nodiscard]] std::uint64_t total() const noexcept { return indices_.size() > kSlack ? indices_.size() - kSlack : 0; }
+  /// Every list may be read up to this many entries past its end (the next list's, or zeros after the
+  /// last): a reader going four at a time needs no tail loop.
+  static constexpr std::uint32_t kSlack = 3;
 
   // For the structures that fill it: per query a start into indices_ and a count; per chunk of the
   // parallel loop a buffer of its own, joined into indices_ at the end.
