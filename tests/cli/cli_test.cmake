@@ -158,7 +158,7 @@ expect(RC 2 ERR "unwalled.json: colliders\\[0\\].mesh.obj: .*nowhere.obj: cannot
 # Every shipped fluid scene runs (a few frames) and keeps its fluid in its tank; the dam break
 # writes binary PLY with density and pressure, and legacy VTK for ParaView.
 file(REMOVE_RECURSE ${TMP}/dam ${TMP}/damvtk ${TMP}/badfluid)
-expect(RC 0 OUT "\"scene\":\"dam-break\",\"frames\":3,.*\"particles\":8000,\"leftOut\":0,\"solver\":\"dfsph\""
+expect(RC 0 OUT "\"scene\":\"dam-break\",\"frames\":3,.*\"particles\":8000,\"leftOut\":0,\"solver\":\"dfsph\".*\"meanDivergenceIterations\":[1-9]"
        ARGS run ${SCENES}/fluid-dam-break.json --frames 3 --out ${TMP}/dam)
 file(READ ${TMP}/dam/frame_00002.ply head LIMIT 320)
 if(NOT head MATCHES "^ply\nformat binary_little_endian 1.0\n.*element vertex 8000\n.*property float density\nproperty float pressure\nend_header\n")
