@@ -62,7 +62,7 @@ inline void cpu_relax() noexcept {
 }
 
 // How long a worker spins for the next loop before it sleeps on the condition variable. The fluid's
-// solvers run a few hundred short loops a step with little serial work between them; waking a
+// solvers run a few dozen short loops a step with little serial work between them; waking a
 // sleeping thread takes tens of microseconds (a futex natively, Atomics.wait in a wasm worker), as
 // long as a small loop's work.
 constexpr std::chrono::microseconds kSpinFor{200};
