@@ -11,10 +11,12 @@
 //     spacings in x), so a drop sprayed ahead does not count; it is read at T* - shift, the time
 //     the gate took to open (0 by default; the issue allows up to 0.2).
 //   kinema_sph_validation hydrostatic [LAYERS] [--seconds S] [--footprint N] [--tolerance E]
+//                                     [--xsph C] [--jacobi]
 //     fills a tank N x N particles wide with LAYERS layers (default 100 x 10 x 10) and prints every
 //     0.25 s the mean speed, the pressure averaged over the bottom layer against rho0 g (H - r) (and
 //     over the steps of the report's last 0.05 s; the divergence solve's share beside it), the mean
-//     density and the fluid's height (its volume, as the tank's section is fixed).
+//     density and the fluid's height (its volume, as the tank's section is fixed). --jacobi solves
+//     by Jacobi steps as Bender and Koschier (and SPlisHSPlasH) do, instead of conjugate gradients.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -72,7 +74,7 @@ int dam_break(const std::string& path, double shift) {
   return 0;
 }
 
-int hydrostatic(int layers, int footprint, double seconds, float tolerance, float xsph) {
+int hydrostatic(int layers, int footprint, double seconds, float tolerance, float xsph, bool jacobi) {
   FluidDesc d;
   d.particle_radius = 0.005F;
   d.threads = 2;
@@ -80,6 +82,7 @@ int hydrostatic(int layers, int footprint, double seconds, float tolerance, floa
   d.max_divergence_error = tolerance;
   d.xsph = xsph;
   d.max_iterations = 300;
+  if (jacobi) d.linear_solver = LinearSolver::Jacobi;
   const float s = 2.0F * d.particle_radius, width = static_cast<float>(footprint) * s, height = static_cast<float>(layers) * s;
   auto fluid = Fluid::create(d);
   if (!fluid) return 2;
@@ -155,6 +158,7 @@ int main(int argc, char** argv) {
   double shift = 0.0, seconds = 5.0;
   int footprint = 10;
   float tolerance = 1.0e-4F, xsph = 0.1F;
+  bool jacobi = false;
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
     const bool has_value = i + 1 < argc;
@@ -168,6 +172,8 @@ int main(int argc, char** argv) {
       tolerance = static_cast<float>(std::atof(argv[++i]));
     } else if (arg == "--xsph" && has_value) {
       xsph = static_cast<float>(std::atof(argv[++i]));
+    } else if (arg == "--jacobi") {
+      jacobi = true;
     } else {
       positional.push_back(arg);
     }
@@ -179,10 +185,10 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "hydrostatic: expected 2 .. 1000 layers and a footprint of 2 .. 200\n");
       return 2;
     }
-    return hydrostatic(layers, footprint, seconds, tolerance, xsph);
+    return hydrostatic(layers, footprint, seconds, tolerance, xsph, jacobi);
   }
   std::fprintf(stderr,
                "usage: kinema_sph_validation dam-break [SCENE] [--shift T]\n"
-               "       kinema_sph_validation hydrostatic [LAYERS] [--seconds S] [--footprint N] [--tolerance E] [--xsph C]\n");
+               "       kinema_sph_validation hydrostatic [LAYERS] [--seconds S] [--footprint N] [--tolerance E] [--xsph C] [--jacobi]\n");
   return 2;
 }
