@@ -5,13 +5,17 @@
 // run 100 steps by DFSPH with conjugate gradients, the page's median ms per step of the last 60.
 // Rounds alternate the builds, so a noisy machine slows both alike; prints each round and the median.
 //   THREADS=2 ROUNDS=7 node bench/fluid-ab.bench.mjs DIR_A DIR_B [...]
-import { spawn } from 'node:child_process';
+import path from 'node:path';
+
 import { chromium } from 'playwright-core';
+
+import { median, startPreview } from './timing.mjs';
+
 const dists = process.argv.slice(2);
 const threads = Number(process.env.THREADS ?? 2);
 const rounds = Number(process.env.ROUNDS ?? 6);
-const servers = dists.map((d, k) => spawn(process.execPath, ['node_modules/vite/bin/vite.js', 'preview', '--host', '127.0.0.1', '--port', String(8200 + k), '--strictPort', '--bypass-lock', '--outDir', d], { stdio: 'ignore' }));
-await new Promise((r) => setTimeout(r, 8000));
+const servers = [];
+for (let k = 0; k < dists.length; k++) servers.push(await startPreview(8200 + k, { dist: path.resolve(dists[k]), page: 'fluid.html' }));
 const b = await chromium.launch({ executablePath: '/usr/bin/chromium', headless: true, args: ['--no-sandbox', '--disable-gpu'] });
 const res = dists.map(() => []);
 for (let r = 0; r < rounds; r++) {
@@ -31,7 +35,6 @@ for (let r = 0; r < rounds; r++) {
     await page.close();
   }
 }
-const med = (a) => [...a].sort((x, y) => x - y)[Math.floor(a.length / 2)];
-for (let k = 0; k < dists.length; k++) console.log(dists[k], 'threads', res[k][0][1], 'per round:', res[k].map((x) => x[0].toFixed(1)).join(' '), '| median', med(res[k].map((x) => x[0])).toFixed(1));
+for (let k = 0; k < dists.length; k++) console.log(dists[k], 'threads', res[k][0][1], 'per round:', res[k].map((x) => x[0].toFixed(1)).join(' '), '| median', median(res[k].map((x) => x[0])).toFixed(1));
 await b.close();
 servers.forEach((s) => s.kill());

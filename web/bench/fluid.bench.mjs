@@ -9,14 +9,14 @@
 //   node bench/fluid.bench.mjs [--native ../build/release/apps/kinema/kinema] [--chromium] [--steps 100]
 //     [--dist DIR] (the built studio Chromium loads; default web/dist: another build beside it, A/B)
 //     [--threads 1,2] (the page's thread counts)
-import { execFileSync, spawn } from 'node:child_process';
+import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 import { loadKinema } from '../tests/load-kinema.mjs';
-import { median, option } from './timing.mjs';
+import { median, option, startPreview } from './timing.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const steps = Number(option('--steps', 100));
@@ -76,18 +76,8 @@ if (nativePath) {
 if (chromium) {
   const { chromium: browser } = await import('playwright-core');
   const port = 8191;
-  const server = spawn(process.execPath, ['node_modules/vite/bin/vite.js', 'preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort', '--outDir', path.resolve(dist)], {
-    cwd: path.resolve(here, '..'),
-    stdio: 'ignore',
-  });
+  const server = await startPreview(port, { dist: path.resolve(dist), page: 'fluid.html' });
   try {
-    for (let i = 0; i < 100; i++) {
-      try {
-        if ((await fetch(`http://127.0.0.1:${port}/fluid.html`)).ok) break;
-      } catch {
-        await new Promise((r) => setTimeout(r, 200));
-      }
-    }
     const b = await browser.launch({ executablePath: '/usr/bin/chromium', headless: true, args: ['--no-sandbox', '--disable-gpu'] });
     // One thread (the single-threaded module) and two (the threaded one: the page is isolated).
     for (const threads of pageThreads) {

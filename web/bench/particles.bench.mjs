@@ -16,7 +16,7 @@ import { fileURLToPath } from 'node:url';
 import { loadKinema } from '../tests/load-kinema.mjs';
 import { babylonFountain, quarksFountain } from './particle-peers.mjs';
 import { kinemaRows as sharedRows, rateTimer } from './particle-rows.mjs';
-import { option } from './timing.mjs';
+import { option, startPreview } from './timing.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const runs = Number(option('--runs', 9));
@@ -82,7 +82,6 @@ if (chromium) {
 // The same Kinema rows in headless Chromium, through the studio's bench page (vite preview of web/dist).
 async function runInChromium(nosimdModule) {
   const { chromium: browserType } = await import('playwright-core');
-  const { spawn } = await import('node:child_process');
   const webRoot = path.resolve(here, '..');
   if (!fs.existsSync(path.join(webRoot, 'dist/bench.html'))) throw new Error('web/dist/bench.html is missing: run `npx vite build` first');
   if (nosimdModule) {
@@ -90,9 +89,8 @@ async function runInChromium(nosimdModule) {
     for (const ext of ['.mjs', '.wasm']) fs.copyFileSync(nosimdModule.replace(/\.mjs$/, ext), path.join(webRoot, `dist/nosimd/kinema_web${ext}`));
   }
   const port = 8197;
-  const server = spawn(process.execPath, ['node_modules/vite/bin/vite.js', 'preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort'], { cwd: webRoot, stdio: 'ignore' });
+  const server = await startPreview(port, { page: 'bench.html' });
   try {
-    await new Promise((r) => setTimeout(r, 2500));
     const browser = await browserType.launch({ executablePath: '/usr/bin/chromium', args: ['--headless', '--no-sandbox', '--disable-gpu'] });
     const page = await browser.newPage();
     const result = {};

@@ -1,7 +1,13 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: Kinema contributors
-// What the node benchmarks share: their command-line options and the median timer.
+// What the node benchmarks share: their command-line options, the median timer, and the preview
+// server the Chromium runs load the built studio from.
+import { spawn } from 'node:child_process';
+import path from 'node:path';
 import { performance } from 'node:perf_hooks';
+import { fileURLToPath } from 'node:url';
+
+const webRoot = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 
 /** The value after `name` on the command line, or `fallback`. */
 export function option(name, fallback) {
@@ -28,4 +34,24 @@ export function makeTimer(runs, scale) {
     }
     return median(t);
   };
+}
+
+/**
+ * `vite preview` of a built studio (`dist`, default web/dist) on 127.0.0.1:port, once it answers
+ * for `page`; resolves to the server's process (kill() it when done). --bypass-lock lets several run
+ * at once (an A/B serves two builds).
+ */
+export async function startPreview(port, { dist = 'dist', page = 'index.html' } = {}) {
+  const server = spawn(process.execPath, ['node_modules/vite/bin/vite.js', 'preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort', '--bypass-lock',
+    '--outDir', path.resolve(webRoot, dist)], { cwd: webRoot, stdio: 'ignore' });
+  for (let i = 0; i < 150; i++) {
+    try {
+      if ((await fetch(`http://127.0.0.1:${port}/${page}`)).ok) return server;
+    } catch {
+      // not listening yet
+    }
+    await new Promise((r) => setTimeout(r, 200));
+  }
+  server.kill();
+  throw new Error(`vite preview of ${dist} did not answer on port ${port} within 30 s`);
 }
