@@ -656,7 +656,6 @@ Status Fluid::State::run_step(const K& k) {
       }
       s *= V;
       glm::vec3 gs(0.0F), hs(0.0F);
-      float wgt = 0.0F;
       if (has_boundary) {
         for (const std::uint32_t j : boundary_nb.of(static_cast<std::uint32_t>(i))) {
           const glm::vec3 x = rib(i, j);
@@ -667,13 +666,11 @@ Status Fluid::State::run_step(const K& k) {
         }
       }
       rho[i] = s * rho0;
-      if (has_boundary) {
-        // In the bulk only, and faded out with speed: the term stands for the hydrostatic part of the
-        // wall's pressure, which is what matters near rest; switched on and off in a fast film along
-        // a floor it pumps energy into it (the dam break's front ran at 3.7 m/s, past the inviscid
-        // limit 2 sqrt(g 2a) = 2.8 m/s).
-        wgt = rho[i] >= kBulk * rho0 ? std::max(0.0F, 1.0F - glm::length(vel(i)) / calm_speed) : 0.0F;
-      }
+      // hb in the bulk only, and faded out with speed: the term stands for the hydrostatic part of the
+      // wall's pressure, which is what matters near rest; switched on and off in a fast film along a
+      // floor it pumps energy into it (the dam break's front ran at 3.7 m/s, past the inviscid limit
+      // 2 sqrt(g 2a) = 2.8 m/s). (hs is 0 without walls.)
+      const float wgt = rho[i] >= kBulk * rho0 ? std::max(0.0F, 1.0F - glm::length(vel(i)) / calm_speed) : 0.0F;
       gbx[i] = gs.x;
       gby[i] = gs.y;
       gbz[i] = gs.z;
