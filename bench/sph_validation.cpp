@@ -11,12 +11,13 @@
 //     spacings in x), so a drop sprayed ahead does not count; it is read at T* - shift, the time
 //     the gate took to open (0 by default; the issue allows up to 0.2).
 //   kinema_sph_validation hydrostatic [LAYERS] [--seconds S] [--footprint N] [--tolerance E]
-//                                     [--xsph C] [--jacobi]
+//                                     [--xsph C] [--jacobi] [--solver NAME] [--tait B] [--viscosity NU]
 //     fills a tank N x N particles wide with LAYERS layers (default 100 x 10 x 10) and prints every
 //     0.25 s the mean speed, the pressure averaged over the bottom layer against rho0 g (H - r) (and
 //     over the steps of the report's last 0.05 s; the divergence solve's share beside it), the mean
 //     density and the fluid's height (its volume, as the tank's section is fixed). --jacobi solves
 //     by Jacobi steps as Bender and Koschier (and SPlisHSPlasH) do, instead of conjugate gradients.
+//     --solver, --tait and --viscosity set FluidDesc's solver, tait_stiffness and viscosity (docs/sph.md).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -74,8 +75,8 @@ int dam_break(const std::string& path, double shift) {
   return 0;
 }
 
-int hydrostatic(int layers, int footprint, double seconds, float tolerance, float xsph, bool jacobi) {
-  FluidDesc d;
+int hydrostatic(int layers, int footprint, double seconds, float tolerance, float xsph, bool jacobi, const FluidDesc& base) {
+  FluidDesc d = base;
   d.particle_radius = 0.005F;
   d.threads = 2;
   d.max_density_error = tolerance;
@@ -159,6 +160,7 @@ int main(int argc, char** argv) {
   int footprint = 10;
   float tolerance = 1.0e-4F, xsph = 0.1F;
   bool jacobi = false;
+  FluidDesc base;
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
     const bool has_value = i + 1 < argc;
@@ -172,6 +174,15 @@ int main(int argc, char** argv) {
       tolerance = static_cast<float>(std::atof(argv[++i]));
     } else if (arg == "--xsph" && has_value) {
       xsph = static_cast<float>(std::atof(argv[++i]));
+    } else if (arg == "--solver" && has_value) {
+      if (!solver_from_string(argv[++i], base.solver)) {
+        std::fprintf(stderr, "--solver: expected mueller2003, becker2007 or dfsph\n");
+        return 2;
+      }
+    } else if (arg == "--tait" && has_value) {
+      base.tait_stiffness = static_cast<float>(std::atof(argv[++i]));
+    } else if (arg == "--viscosity" && has_value) {
+      base.viscosity = static_cast<float>(std::atof(argv[++i]));
     } else if (arg == "--jacobi") {
       jacobi = true;
     } else {
@@ -185,10 +196,11 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "hydrostatic: expected 2 .. 1000 layers and a footprint of 2 .. 200\n");
       return 2;
     }
-    return hydrostatic(layers, footprint, seconds, tolerance, xsph, jacobi);
+    return hydrostatic(layers, footprint, seconds, tolerance, xsph, jacobi, base);
   }
   std::fprintf(stderr,
                "usage: kinema_sph_validation dam-break [SCENE] [--shift T]\n"
-               "       kinema_sph_validation hydrostatic [LAYERS] [--seconds S] [--footprint N] [--tolerance E] [--xsph C] [--jacobi]\n");
+               "       kinema_sph_validation hydrostatic [LAYERS] [--seconds S] [--footprint N] [--tolerance E] [--xsph C] [--jacobi]\n"
+               "                                         [--solver mueller2003|becker2007|dfsph] [--tait B] [--viscosity NU]\n");
   return 2;
 }
