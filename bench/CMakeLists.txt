@@ -23,3 +23,5 @@ target_link_libraries(kinema_sph_bench PRIVATE kinema::sph benchmark::benchmark)
 # scripts/plot-sph-validation.mjs. Not a test: minutes per run.
 add_executable(kinema_sph_validation sph_validation.cpp)
 target_link_libraries(kinema_sph_validation PRIVATE kinema::sph)
+add_executable(kinema_surface_bench surface_bench.cpp)
+target_link_libraries(kinema_surface_bench PRIVATE kinema::surface benchmark::benchmark)

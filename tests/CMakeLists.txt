@@ -83,3 +83,7 @@ kinema_add_test_suite(kinema_sph_tests
   SOURCES sph/fluid_test.cpp sph/kernels_test.cpp sph/neighbours_test.cpp sph/scene_test.cpp
   DEPENDS kinema::sph)
 target_compile_definitions(kinema_sph_tests PRIVATE KINEMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+kinema_add_test_suite(kinema_surface_tests
+  SOURCES surface/marching_cubes_test.cpp surface/particle_surface_test.cpp
+  DEPENDS kinema::surface)

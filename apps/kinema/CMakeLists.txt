@@ -1,8 +1,8 @@
 # SPDX-License-Identifier: MIT
 # SPDX-FileCopyrightText: Kinema contributors
-add_executable(kinema main.cpp anim_command.cpp curve_command.cpp parse.cpp run_command.cpp)
+add_executable(kinema main.cpp anim_command.cpp curve_command.cpp mesh_command.cpp parse.cpp run_command.cpp)
 target_include_directories(kinema PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${KINEMA_CLI11_DIR})
-target_link_libraries(kinema PRIVATE kinema::anim kinema::particles kinema::sph)
+target_link_libraries(kinema PRIVATE kinema::anim kinema::particles kinema::sph kinema::surface)
 
 if(KINEMA_BUILD_TESTS)
   file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/cli_test_files)

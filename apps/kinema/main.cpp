@@ -7,10 +7,11 @@
 
 #include "anim_command.h"
 #include "curve_command.h"
+#include "mesh_command.h"
 #include "run_command.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"kinema: key-frame animation, curves and splines, particles and fluids.\n"
+  CLI::App app{"kinema: key-frame animation, curves and splines, particles, fluids and their surfaces.\n"
                "Run `kinema COMMAND --help` for the options of a command."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "kinema 0.1.0");
@@ -23,6 +24,8 @@ int main(int argc, char** argv) {
   CLI::App* convert = kinema::cli::add_convert_command(app, convert_options);
   kinema::cli::RunOptions run_options;
   CLI::App* run = kinema::cli::add_run_command(app, run_options);
+  kinema::cli::MeshOptions mesh_options;
+  CLI::App* mesh = kinema::cli::add_mesh_command(app, mesh_options);
 
   try {
     app.parse(argc, argv);
@@ -43,5 +46,6 @@ int main(int argc, char** argv) {
   if (sample->parsed()) return kinema::cli::run_sample_command(sample_options);
   if (convert->parsed()) return kinema::cli::run_convert_command(convert_options);
   if (run->parsed()) return kinema::cli::run_run_command(run_options);
+  if (mesh->parsed()) return kinema::cli::run_mesh_command(mesh_options);
   return 2;
 }

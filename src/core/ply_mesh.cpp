@@ -117,7 +117,10 @@ class Body {
 
 }  // namespace
 
-Result<TriangleMesh> ply_from_bytes(std::string_view bytes, const std::string& name) {
+namespace {
+
+// The vertices and faces, which may be none (a point cloud).
+Result<TriangleMesh> parse_ply(std::string_view bytes, const std::string& name) {
   // The header, line by line.
   if (!bytes.starts_with("ply")) return fail(name + ": not a PLY file (it does not start with \"ply\")");
   std::vector<Element> elements;
@@ -223,8 +226,27 @@ Result<TriangleMesh> ply_from_bytes(std::string_view bytes, const std::string& n
       if (vertices) mesh.positions.push_back(p);
     }
   }
-  if (mesh.triangles.empty()) return fail(name + ": no faces (a point cloud, not a mesh)");
   return mesh;
+}
+
+}  // namespace
+
+Result<TriangleMesh> ply_from_bytes(std::string_view bytes, const std::string& name) {
+  auto mesh = parse_ply(bytes, name);
+  if (mesh && mesh->triangles.empty()) return fail(name + ": no faces (a point cloud, not a mesh)");
+  return mesh;
+}
+
+Result<std::vector<glm::vec3>> ply_points_from_bytes(std::string_view bytes, const std::string& name) {
+  auto mesh = parse_ply(bytes, name);
+  if (!mesh) return tl::unexpected(mesh.error());
+  return std::move(mesh->positions);
+}
+
+Result<std::vector<glm::vec3>> read_ply_points_file(const std::string& path) {
+  auto bytes = read_whole_file(path);
+  if (!bytes) return tl::unexpected(bytes.error());
+  return ply_points_from_bytes(*bytes, path);
 }
 
 Result<TriangleMesh> read_ply_file(const std::string& path) {

@@ -54,7 +54,7 @@ Status TriangleMesh::validate() const {
   return {};
 }
 
-double TriangleMesh::area() const noexcept {
+double triangles_area(std::span<const glm::vec3> positions, std::span<const std::array<std::uint32_t, 3>> triangles) noexcept {
   double sum = 0.0;
   for (const auto& t : triangles) {
     const glm::dvec3 a(positions[t[0]]), b(positions[t[1]]), c(positions[t[2]]);
@@ -62,6 +62,8 @@ double TriangleMesh::area() const noexcept {
   }
   return sum;
 }
+
+double TriangleMesh::area() const noexcept { return triangles_area(positions, triangles); }
 
 TriangleMesh TriangleMesh::transformed(const glm::vec3& offset, float scale) const {
   TriangleMesh m = *this;

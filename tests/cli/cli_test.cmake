@@ -191,3 +191,29 @@ expect(RC 2 ERR "lost_mesh.json: boundaries\\[0\\].mesh.ply: .*nowhere.ply: cann
 # A blow-up stops with the step and the particle (a limit of 1 cm/s that gravity passes at once).
 file(WRITE ${TMP}/fast_fluid.json "{\"format\": \"kinema-fluid\", \"version\": 1, \"fluid\": {\"particleRadius\": 0.01, \"maxSpeed\": 0.01}, \"blocks\": [{\"min\": [0,0,0], \"max\": [0.1,0.1,0.1]}]}")
 expect(RC 3 ERR "fast_fluid.json: frame 0: the fluid blew up at step 1 .*particle [0-9]+ at" ARGS run ${TMP}/fast_fluid.json)
+
+# --- surfaces: kinema mesh ---------------------------------------------------------------------
+# A frame of the dam break (8000 particles, a 0.1 m cube of water at rest) meshed: its volume is the
+# cube's, 1e-3 m^3, within 5% (the fields round its edges); OBJ text and binary PLY.
+file(REMOVE ${TMP}/surface.obj ${TMP}/surface.ply ${TMP}/nosurface.obj)
+expect(RC 0 OUT "\"particles\":8000,.*\"triangles\":[1-9][0-9]*,.*\"volume\":0\\.(0009[5-9]|0010[0-4])"
+       ARGS mesh ${TMP}/dam/frame_00000.ply --radius 0.0025 --out ${TMP}/surface.obj)
+file(READ ${TMP}/surface.obj obj LIMIT 80)
+if(NOT obj MATCHES "^# Kinema surface: [0-9]+ vertices, [0-9]+ triangles\nv ")
+  message(SEND_ERROR "FAILED: the surface OBJ begins ${obj}")
+endif()
+expect(RC 0 OUT "\"field\":\"colour\",.*\"volume\":0\\.(0009[5-9]|0010[0-4])"
+       ARGS mesh ${TMP}/dam/frame_00000.ply --radius 0.0025 --field colour --threads 2 --out ${TMP}/surface.ply)
+file(READ ${TMP}/surface.ply ply LIMIT 100)
+if(NOT ply MATCHES "^ply\nformat binary_little_endian 1.0\ncomment Kinema surface\nelement vertex [0-9]+\n")
+  message(SEND_ERROR "FAILED: the surface PLY begins ${ply}")
+endif()
+expect(RC 2 ERR "kinema mesh: ${TMP}/nowhere.ply: cannot open the file" ARGS mesh ${TMP}/nowhere.ply --radius 0.0025 --out ${TMP}/nosurface.obj)
+expect(RC 2 ERR "particle_radius must be positive" ARGS mesh ${TMP}/dam/frame_00000.ply --radius -1 --out ${TMP}/nosurface.obj)
+expect(RC 2 ERR "--field: expected zhu-bridson or colour, found \"smooth\"" ARGS mesh ${TMP}/dam/frame_00000.ply --radius 0.0025 --field smooth --out ${TMP}/nosurface.obj)
+expect(RC 2 ERR "--out: .*nosurface.stl: expected a .obj or .ply file name" ARGS mesh ${TMP}/dam/frame_00000.ply --radius 0.0025 --out ${TMP}/nosurface.stl)
+file(WRITE ${TMP}/nan_points.ply "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n0 nan 0\n")
+expect(RC 2 ERR "nan_points.ply: .*vertex 1" ARGS mesh ${TMP}/nan_points.ply --radius 0.0025 --out ${TMP}/nosurface.obj)
+if(EXISTS ${TMP}/nosurface.obj OR EXISTS ${TMP}/nosurface.stl)
+  message(SEND_ERROR "FAILED: kinema mesh wrote a file for bad input")
+endif()

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -16,6 +17,9 @@
 #include "kinema/core/result.h"
 
 namespace kinema {
+
+/// The total area of indexed triangles, m^2 (in double precision).
+[[nodiscard]] double triangles_area(std::span<const glm::vec3> positions, std::span<const std::array<std::uint32_t, 3>> triangles) noexcept;
 
 /// An indexed triangle mesh; metres, in the space of whatever holds it (world space for colliders).
 struct TriangleMesh {
@@ -44,6 +48,10 @@ Result<TriangleMesh> read_obj_file(const std::string& path);
 /// the header and the element and its index in the body.
 Result<TriangleMesh> ply_from_bytes(std::string_view bytes, const std::string& name = "ply");
 Result<TriangleMesh> read_ply_file(const std::string& path);
+/// The vertex element's x, y, z of a PLY file (a point cloud, such as the frames `kinema run` writes;
+/// faces, if any, are read and dropped). Errors as ply_from_bytes's.
+Result<std::vector<glm::vec3>> ply_points_from_bytes(std::string_view bytes, const std::string& name = "ply");
+Result<std::vector<glm::vec3>> read_ply_points_file(const std::string& path);
 /// An .obj or .ply file, by its extension.
 Result<TriangleMesh> read_mesh_file(const std::string& path);
 

@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: Kinema contributors
+// Surface extraction (docs/benchmarks.md, "Fluid surfaces"):
+//   MarchingCubesSphere/N: a sphere's signed distance (radius 0.4 of the box) sampled on N^3 nodes,
+//     meshed at 0; the grid is built once, outside the timing (issue 6's peer: VTK's flying edges
+//     on the same grid, about 25 ms at 128^3 on one thread on these machines).
+//   ParticleSurface/N/T: N particles on a lattice of spacing 2r (r = 5 mm) jittered by up to 0.3 r, a
+//     column twice as high as it is wide, to a Zhu-Bridson surface at voxel r and R = 4r on T
+//     threads: sampling, marching cubes and welding (the peer: OpenVDB's particles to level set plus
+//     volumeToMesh, about 0.4-0.5 s per 100 k particles on one thread).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <vector>
+
+#include "kinema/core/random.h"
+#include "kinema/core/task.h"
+#include "kinema/surface/marching_cubes.h"
+#include "kinema/surface/particle_surface.h"
+
+namespace {
+
+using namespace kinema;
+
+surface::ScalarGrid sphere(int n) {
+  surface::ScalarGrid g;
+  g.dims = glm::ivec3(n);
+  g.spacing = 1.0F / static_cast<float>(n - 1);
+  g.values.resize(static_cast<std::size_t>(n) * n * n);
+  const glm::vec3 c(0.5F, 0.49F, 0.51F);
+  for (int k = 0; k < n; ++k) {
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < n; ++i) g.values[static_cast<std::size_t>(i + n * (j + n * k))] = glm::length(g.spacing * glm::vec3(i, j, k) - c) - 0.4F;
+    }
+  }
+  return g;
+}
+
+void MarchingCubesSphere(benchmark::State& state) {
+  const auto g = sphere(static_cast<int>(state.range(0)));
+  TaskSystem tasks(static_cast<int>(state.range(1)));
+  std::size_t triangles = 0;
+  for (auto _ : state) {
+    auto mesh = surface::marching_cubes(g, 0.0F, &tasks);
+    triangles = mesh->triangles.size();
+    benchmark::DoNotOptimize(mesh);
+  }
+  state.counters["triangles"] = static_cast<double>(triangles);
+}
+BENCHMARK(MarchingCubesSphere)->Args({128, 1})->Args({128, 2})->Args({256, 1})->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void ParticleSurface(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const float r = 0.005F;
+  const int side = static_cast<int>(std::cbrt(static_cast<double>(n) / 2.0));
+  std::vector<float> x, y, z;
+  Pcg32 rng(11);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto a = static_cast<int>(i % static_cast<std::size_t>(side)), b = static_cast<int>((i / static_cast<std::size_t>(side)) % static_cast<std::size_t>(side));
+    const auto c = static_cast<int>(i / (static_cast<std::size_t>(side) * static_cast<std::size_t>(side)));
+    x.push_back(2.0F * r * static_cast<float>(a) + 0.3F * r * static_cast<float>(rng.uniform(-1.0, 1.0)));
+    z.push_back(2.0F * r * static_cast<float>(b) + 0.3F * r * static_cast<float>(rng.uniform(-1.0, 1.0)));
+    y.push_back(2.0F * r * static_cast<float>(c) + 0.3F * r * static_cast<float>(rng.uniform(-1.0, 1.0)));
+  }
+  surface::ParticleSurfaceDesc d;
+  d.particle_radius = r;
+  TaskSystem tasks(static_cast<int>(state.range(1)));
+  std::size_t triangles = 0;
+  for (auto _ : state) {
+    auto mesh = surface::particle_surface(x, y, z, d, &tasks);
+    triangles = mesh->triangles.size();
+    benchmark::DoNotOptimize(mesh);
+  }
+  state.counters["triangles"] = static_cast<double>(triangles);
+  state.counters["particles_per_second"] = benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(ParticleSurface)->Args({100000, 1})->Args({100000, 2})->Args({1000000, 1})->Args({1000000, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,367 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: Kinema contributors
+// Particles to a surface. The lattice is cut into blocks of 8^3 nodes; only the blocks within R of a
+// particle are sampled, each by gathering the particles of the blocks around it (the particles are
+// sorted by the block they sit in), so no two threads write one node and the sums run in the same
+// order on any thread count. Memory grows with the liquid's volume (in blocks), not with its box.
+#include "kinema/surface/particle_surface.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "block_mesher.h"
+#include "kinema/core/radix_sort.h"
+#include "kinema/core/task.h"
+#include "kinema/sph/kernels.h"
+#include "particles/vectorise.h"
+
+namespace kinema::surface {
+
+std::string_view to_string(FieldKind k) noexcept { return k == FieldKind::ColourField ? "colour" : "zhu-bridson"; }
+
+bool field_kind_from_string(std::string_view name, FieldKind& k) noexcept {
+  if (name == "zhu-bridson") {
+    k = FieldKind::ZhuBridson2005;
+  } else if (name == "colour" || name == "color") {
+    k = FieldKind::ColourField;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+namespace {
+
+using detail::kBlock;
+constexpr int kBlockNodes = kBlock * kBlock * kBlock;
+constexpr int kKeyBits = 18;  // per axis: 2^18 blocks of 8 nodes
+constexpr std::uint64_t kKeyMask = (1ULL << kKeyBits) - 1;
+
+std::uint64_t block_key(glm::ivec3 b) {
+  return static_cast<std::uint64_t>(b.x) | (static_cast<std::uint64_t>(b.y) << kKeyBits) | (static_cast<std::uint64_t>(b.z) << (2 * kKeyBits));
+}
+glm::ivec3 key_block(std::uint64_t k) {
+  return {static_cast<int>(k & kKeyMask), static_cast<int>((k >> kKeyBits) & kKeyMask), static_cast<int>(k >> (2 * kKeyBits))};
+}
+
+enum class Side : std::uint8_t { Inside, Outside, Both };
+
+struct Block {
+  std::vector<float> values;  // kBlockNodes, x fastest; empty where never sampled
+  Side side = Side::Outside;
+  bool sampled = false;
+};
+
+// floor and ceil for |v| < 1024 without SSE4.1's roundss (the baseline x86-64 build has none).
+int floor_small(float v) { return static_cast<int>(v + 1024.0F) - 1024; }
+int ceil_small(float v) { return -floor_small(-v); }
+
+// The rows (fixed y and z) of one block (kBlock^3 nodes, x fastest) that may pass within R = reach of
+// a particle at p (block-local lattice coordinates): y0 .. y1 by z0 .. z1, empty if it misses the block.
+struct RowRange {
+  int y0, y1, z0, z1;
+};
+RowRange rows_within(const glm::vec3& p, float reach) {
+  RowRange r{std::max(0, ceil_small(p.y - reach)), std::min(kBlock - 1, floor_small(p.y + reach)), std::max(0, ceil_small(p.z - reach)),
+             std::min(kBlock - 1, floor_small(p.z + reach))};
+  if (p.x + reach < 0.0F || p.x - reach > static_cast<float>(kBlock - 1)) r.y1 = r.y0 - 1;
+  return r;
+}
+
+// Each row is summed whole, its kBlock nodes in vector lanes (GCC's and clang's vector extensions),
+// the weight clamped to 0 beyond R (cutting each row to the ball's chord took a square root and two
+// roundings a row and stayed scalar). Zero weights add +0 or -0: the same sums, bit for bit.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wpsabi"  // 32-byte vectors by value: these helpers inline, no ABI is crossed
+#endif
+using Lanes = float __attribute__((vector_size(kBlock * sizeof(float))));
+constexpr Lanes kLaneX = {0.0F, 1.0F, 2.0F, 3.0F, 4.0F, 5.0F, 6.0F, 7.0F};
+inline Lanes load(const float* p) {
+  Lanes v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store(float* p, const Lanes& v) { std::memcpy(p, &v, sizeof v); }
+
+KINEMA_WIDE_CLONES KINEMA_SELECTS_VECTORISE void splat_zhu_bridson(const glm::vec3& p, float reach, float r2, float inv_r2,
+                                                                   float* __restrict sw, float* __restrict sx,
+                                                                   float* __restrict sy, float* __restrict sz) {
+  const RowRange rr = rows_within(p, reach);
+  const float px = p.x, py = p.y, pz = p.z;
+  for (int z = rr.z0; z <= rr.z1; ++z) {
+    const float dz = static_cast<float>(z) - pz;
+    for (int y = rr.y0; y <= rr.y1; ++y) {
+      const float dy = static_cast<float>(y) - py, dyz = dy * dy + dz * dz;
+      if (!(dyz < r2)) continue;
+      float* const w_row = sw + kBlock * (y + kBlock * z);
+      float* const x_row = sx + kBlock * (y + kBlock * z);
+      float* const y_row = sy + kBlock * (y + kBlock * z);
+      float* const z_row = sz + kBlock * (y + kBlock * z);
+      const Lanes dx = kLaneX - px, u = 1.0F - (dx * dx + dyz) * inv_r2, t = u > 0.0F ? u : 0.0F, w = t * t * t;
+      store(w_row, load(w_row) + w);
+      store(x_row, load(x_row) + w * px);
+      store(y_row, load(y_row) + w * py);
+      store(z_row, load(z_row) + w * pz);
+    }
+  }
+}
+
+KINEMA_WIDE_CLONES KINEMA_SELECTS_VECTORISE void splat_colour(const glm::vec3& p, float reach, float r2, const sph::CubicSpline& kernel,
+                                                              float volume, float* __restrict sw) {
+  const float inv_h = kernel.inv_h, coef = volume * kernel.w_coef;
+  const RowRange rr = rows_within(p, reach);
+  for (int z = rr.z0; z <= rr.z1; ++z) {
+    const float dz = static_cast<float>(z) - p.z;
+    for (int y = rr.y0; y <= rr.y1; ++y) {
+      const float dy = static_cast<float>(y) - p.y, dyz = dy * dy + dz * dz;
+      if (!(dyz < r2)) continue;
+      float* const w_row = sw + kBlock * (y + kBlock * z);
+      const Lanes dx = kLaneX - p.x, q0 = dx * dx + dyz;
+      Lanes q;
+      for (int x = 0; x < kBlock; ++x) q[x] = __builtin_sqrtf(q0[x]);  // (no vector square root in GCC's extensions)
+      q *= inv_h;
+      q = q < 1.0F ? q : 1.0F;
+      // The cubic spline's two pieces, both computed and one picked (kernel.w_r2's, without its branches).
+      const Lanes d = 1.0F - q, near = 6.0F * q * q * q - 6.0F * q * q + 1.0F, far = 2.0F * d * d * d;
+      store(w_row, load(w_row) + coef * (q <= 0.5F ? near : far));
+    }
+  }
+}
+
+}  // namespace
+
+Result<SurfaceMesh> particle_surface(std::span<const float> x, std::span<const float> y, std::span<const float> z,
+                                     const ParticleSurfaceDesc& desc, TaskSystem* tasks, ParticleSurfaceStats* stats) {
+  const float r = desc.particle_radius;
+  if (!(r > 0.0F) || !std::isfinite(r)) return fail("particle surface: particle_radius must be positive");
+  const float voxel = desc.voxel > 0.0F ? desc.voxel : r;
+  const float radius = desc.kernel_radius > 0.0F ? desc.kernel_radius : 4.0F * r;
+  if (!std::isfinite(voxel) || voxel < r / 8.0F) return fail("particle surface: voxel must be at least particle_radius / 8");
+  if (!std::isfinite(radius) || !(radius > r) || radius > 64.0F * voxel) {
+    return fail("particle surface: kernel_radius must be above particle_radius and at most 64 voxels");
+  }
+  if (desc.field == FieldKind::ColourField && !(desc.iso > 0.0F && desc.iso < 1.0F)) return fail("particle surface: iso must be in (0, 1)");
+  if (x.size() != y.size() || x.size() != z.size()) return fail("particle surface: x, y and z differ in length");
+  const std::size_t n = x.size();
+  SurfaceMesh empty;
+  if (stats != nullptr) *stats = {};
+  if (n == 0) return empty;
+  if (n > 0xFFFFFFFFU) return fail("particle surface: over 2^32 particles");
+  glm::vec3 lo(INFINITY), hi(-INFINITY);
+  for (std::size_t i = 0; i < n; ++i) {
+    const glm::vec3 p(x[i], y[i], z[i]);
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || glm::any(glm::greaterThan(glm::abs(p), glm::vec3(1.0e9F)))) {
+      return fail("particle surface: particle " + std::to_string(i) + " has a coordinate that is not finite or beyond 1e9 m");
+    }
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  const int reach = static_cast<int>(std::ceil(radius / voxel));  // nodes a particle reaches, each way
+  // Node (0, 0, 0) at least `reach` + 1 nodes below every particle, so that block coordinates stay >= 0.
+  const glm::dvec3 origin = glm::floor(glm::dvec3(lo) / static_cast<double>(voxel)) * static_cast<double>(voxel) -
+                            static_cast<double>(voxel) * (reach + kBlock);
+  const glm::dvec3 extent = (glm::dvec3(hi) - origin) / static_cast<double>(voxel) + static_cast<double>(reach + kBlock);
+  if (glm::any(glm::greaterThan(extent, glm::dvec3(static_cast<double>(kBlock) * static_cast<double>(1U << kKeyBits) - 1.0)))) {
+    return fail("particle surface: the particles spread over more than 2^21 voxels along an axis");
+  }
+  TaskSystem inline_tasks(1);
+  TaskSystem& ts = tasks != nullptr ? *tasks : inline_tasks;
+  (void)cube_cases();
+
+  // Lattice coordinates (in voxels) and the block each particle sits in; particles sorted by it.
+  std::vector<glm::vec3> lat(n);
+  std::vector<std::uint64_t> key(n);
+  std::vector<std::uint32_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    lat[i] = glm::vec3((glm::dvec3(x[i], y[i], z[i]) - origin) / static_cast<double>(voxel));
+    key[i] = block_key(glm::ivec3(glm::floor(lat[i])) / kBlock);
+    order[i] = static_cast<std::uint32_t>(i);
+  }
+  {
+    std::vector<std::uint64_t> ks;
+    std::vector<std::uint32_t> os;
+    radix_sort(key, order, 3 * kKeyBits, ks, os);
+  }
+  // The occupied ("home") blocks: their particles order[start[h] .. start[h + 1]).
+  std::vector<std::uint64_t> home_key;
+  std::vector<std::uint32_t> home_start;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i == 0 || key[i] != key[i - 1]) {
+      home_key.push_back(key[i]);
+      home_start.push_back(static_cast<std::uint32_t>(i));
+    }
+  }
+  home_start.push_back(static_cast<std::uint32_t>(n));
+  {  // lattice coordinates in the sorted order, and each home block's bounding box
+    std::vector<glm::vec3> sorted(n);
+    for (std::size_t k = 0; k < n; ++k) sorted[k] = lat[order[k]];
+    lat.swap(sorted);
+  }
+  std::vector<glm::vec3> home_lo(home_key.size(), glm::vec3(INFINITY)), home_hi(home_key.size(), glm::vec3(-INFINITY));
+  for (std::size_t h = 0; h < home_key.size(); ++h) {
+    for (std::uint32_t k = home_start[h]; k < home_start[h + 1]; ++k) {
+      home_lo[h] = glm::min(home_lo[h], lat[k]);
+      home_hi[h] = glm::max(home_hi[h], lat[k]);
+    }
+  }
+  std::unordered_map<std::uint64_t, std::uint32_t> home_of;
+  home_of.reserve(home_key.size() * 2);
+  for (std::size_t h = 0; h < home_key.size(); ++h) home_of.emplace(home_key[h], static_cast<std::uint32_t>(h));
+
+  // The blocks the particles reach (R about their home block's particles), and below each of those
+  // the seven whose cells reach into it: the jobs, sorted by key.
+  const int block_reach = (reach + kBlock - 1) / kBlock;
+  std::vector<std::uint64_t> reached;
+  for (std::size_t h = 0; h < home_key.size(); ++h) {
+    const glm::vec3 plo = home_lo[h], phi = home_hi[h];
+    const glm::ivec3 b0 = glm::ivec3(glm::ceil(plo - radius / voxel)) / kBlock;
+    const glm::ivec3 b1 = glm::ivec3(glm::floor(phi + radius / voxel)) / kBlock;
+    for (int bz = b0.z; bz <= b1.z; ++bz) {
+      for (int by = b0.y; by <= b1.y; ++by) {
+        for (int bx = b0.x; bx <= b1.x; ++bx) reached.push_back(block_key({bx, by, bz}));
+      }
+    }
+    if (reached.size() > 4ULL * desc.max_blocks) {
+      std::sort(reached.begin(), reached.end());
+      reached.erase(std::unique(reached.begin(), reached.end()), reached.end());
+      if (reached.size() > desc.max_blocks) break;
+    }
+  }
+  std::sort(reached.begin(), reached.end());
+  reached.erase(std::unique(reached.begin(), reached.end()), reached.end());
+  if (reached.size() > desc.max_blocks) {
+    return fail("particle surface: the particles reach over " + std::to_string(desc.max_blocks) +
+                " lattice blocks (max_blocks); a larger voxel or fewer particles");
+  }
+  std::vector<std::uint64_t> jobs;
+  jobs.reserve(reached.size() * 2);
+  for (const std::uint64_t k : reached) {
+    const glm::ivec3 b = key_block(k);
+    for (int d = 0; d < 8; ++d) jobs.push_back(block_key(b - detail::corner_offset(d)));
+  }
+  std::sort(jobs.begin(), jobs.end());
+  jobs.erase(std::unique(jobs.begin(), jobs.end()), jobs.end());
+  const auto job_of = [&](glm::ivec3 b) -> std::int64_t {
+    if (glm::any(glm::lessThan(b, glm::ivec3(0)))) return -1;
+    const std::uint64_t k = block_key(b);
+    const auto it = std::lower_bound(jobs.begin(), jobs.end(), k);
+    return it != jobs.end() && *it == k ? it - jobs.begin() : -1;
+  };
+
+  // Sample the reached blocks.
+  std::vector<Block> blocks(jobs.size());
+  const float reach_f = radius / voxel, r2 = reach_f * reach_f, inv_r2 = 1.0F / r2;
+  const sph::CubicSpline kernel(radius / voxel);
+  const float volume = (2.0F * r / voxel) * (2.0F * r / voxel) * (2.0F * r / voxel);  // in voxels^3
+  const bool colour = desc.field == FieldKind::ColourField;
+  const float r_lat = r / voxel, outside = desc.field == FieldKind::ColourField ? desc.iso : radius / voxel;
+  ts.parallel_for(jobs.size(), 4, [&](std::size_t begin, std::size_t end) {
+    std::vector<float> sw(kBlockNodes), sx(kBlockNodes), sy(kBlockNodes), sz(kBlockNodes);
+    for (std::size_t j = begin; j < end; ++j) {
+      if (!std::binary_search(reached.begin(), reached.end(), jobs[j])) continue;
+      const glm::ivec3 b = key_block(jobs[j]);
+      const glm::ivec3 n0 = b * kBlock;
+      std::fill(sw.begin(), sw.end(), 0.0F);
+      std::fill(sx.begin(), sx.end(), 0.0F);
+      std::fill(sy.begin(), sy.end(), 0.0F);
+      std::fill(sz.begin(), sz.end(), 0.0F);
+      const glm::ivec3 h0 = glm::max(b - block_reach, glm::ivec3(0)), h1 = b + block_reach;
+      for (int hz = h0.z; hz <= h1.z; ++hz) {
+        for (int hy = h0.y; hy <= h1.y; ++hy) {
+          for (int hx = h0.x; hx <= h1.x; ++hx) {
+            const auto it = home_of.find(block_key({hx, hy, hz}));
+            if (it == home_of.end()) continue;
+            const std::uint32_t h = it->second;
+            // The home block's particles, expanded by R, must reach this block.
+            if (glm::any(glm::lessThan(home_hi[h] + reach_f, glm::vec3(n0))) ||
+                glm::any(glm::greaterThan(home_lo[h] - reach_f, glm::vec3(n0 + (kBlock - 1))))) {
+              continue;
+            }
+            for (std::uint32_t k = home_start[h]; k < home_start[h + 1]; ++k) {
+              const glm::vec3 p = lat[k] - glm::vec3(n0);  // block-local lattice coordinates
+              if (colour) {
+                splat_colour(p, reach_f, r2, kernel, volume, sw.data());
+              } else {
+                splat_zhu_bridson(p, reach_f, r2, inv_r2, sw.data(), sx.data(), sy.data(), sz.data());
+              }
+            }
+          }
+        }
+      }
+      Block& blk = blocks[j];
+      blk.values.resize(kBlockNodes);
+      blk.sampled = true;
+      bool any_in = false, any_out = false;
+      for (int i = 0; i < kBlockNodes; ++i) {
+        const auto u = static_cast<std::size_t>(i);
+        float v;
+        if (desc.field == FieldKind::ColourField) {
+          v = desc.iso - sw[u];
+        } else if (sw[u] > 0.0F) {
+          const glm::vec3 node(static_cast<float>(i % kBlock), static_cast<float>((i / kBlock) % kBlock), static_cast<float>(i / (kBlock * kBlock)));
+          v = glm::length(node - glm::vec3(sx[u], sy[u], sz[u]) / sw[u]) - r_lat;
+        } else {
+          v = outside;
+        }
+        blk.values[u] = v;
+        any_in |= v < 0.0F;
+        any_out |= !(v < 0.0F);
+      }
+      blk.side = any_in && any_out ? Side::Both : any_in ? Side::Inside : Side::Outside;
+    }
+  });
+
+
+  // Mesh every job whose nodes and the layer above them are not all on one side.
+  std::vector<detail::BlockMesh> meshes(jobs.size());
+  std::vector<std::array<std::int64_t, 8>> above(jobs.size());
+  std::vector<std::uint8_t> meshed(jobs.size(), 0);
+  ts.parallel_for(jobs.size(), 4, [&](std::size_t begin, std::size_t end) {
+    detail::BlockNodes nodes;
+    for (std::size_t j = begin; j < end; ++j) {
+      const glm::ivec3 b = key_block(jobs[j]);
+      bool mixed = false;
+      const Side s0 = blocks[j].side;
+      for (int d = 0; d < 8; ++d) {
+        above[j][static_cast<std::size_t>(d)] = job_of(b + detail::corner_offset(d));
+        const std::int64_t a = above[j][static_cast<std::size_t>(d)];
+        const Side s = a < 0 ? Side::Outside : blocks[static_cast<std::size_t>(a)].side;
+        mixed |= s == Side::Both || s != s0;
+      }
+      if (!mixed) continue;
+      meshed[j] = 1;
+      std::array<const Block*, 27> around{};
+      for (int d = 0; d < 27; ++d) {
+        const std::int64_t a = job_of(b + glm::ivec3(d % 3 - 1, (d / 3) % 3 - 1, d / 9 - 1));
+        around[static_cast<std::size_t>(d)] = a < 0 ? nullptr : &blocks[static_cast<std::size_t>(a)];
+      }
+      for (int lz = -1; lz <= kBlock + 1; ++lz) {
+        const int oz = lz < 0 ? 0 : lz < kBlock ? 1 : 2, iz = lz - (oz - 1) * kBlock;
+        for (int ly = -1; ly <= kBlock + 1; ++ly) {
+          const int oy = ly < 0 ? 0 : ly < kBlock ? 1 : 2, iy = ly - (oy - 1) * kBlock;
+          for (int lx = -1; lx <= kBlock + 1; ++lx) {
+            const int ox = lx < 0 ? 0 : lx < kBlock ? 1 : 2, ix = lx - (ox - 1) * kBlock;
+            const Block* nb = around[static_cast<std::size_t>(ox + 3 * (oy + 3 * oz))];
+            float v = outside;
+            if (nb != nullptr && nb->sampled) v = nb->values[static_cast<std::size_t>(ix + kBlock * (iy + kBlock * iz))];
+            nodes.v[static_cast<std::size_t>(detail::BlockNodes::index(lx, ly, lz))] = v;
+          }
+        }
+      }
+      const glm::dvec3 base = origin + static_cast<double>(voxel) * glm::dvec3(b * kBlock);
+      detail::mesh_block(nodes, 0.0F, glm::vec3(base), voxel, meshes[j]);
+    }
+  });
+  if (stats != nullptr) {
+    stats->blocks = static_cast<std::uint32_t>(reached.size());
+    stats->surface_blocks = static_cast<std::uint32_t>(std::count(meshed.begin(), meshed.end(), std::uint8_t{1}));
+  }
+  const auto neighbour = [&](std::size_t j, glm::ivec3 d) { return above[j][static_cast<std::size_t>(d.x | (d.y << 1) | (d.z << 2))]; };
+  return detail::assemble(meshes, neighbour, ts);
+}
+
+}  // namespace kinema::surface

@@ -1,0 +1,183 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: Kinema contributors
+#include "kinema/surface/particle_surface.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "kinema/core/task.h"
+#include "kinema/core/triangle_mesh.h"
+#include "kinema/surface/mesh_io.h"
+#include "surface/mesh_checks.h"
+
+namespace kinema::surface {
+namespace {
+
+struct Cloud {
+  std::vector<float> x, y, z;
+  void add(glm::vec3 p) {
+    x.push_back(p.x);
+    y.push_back(p.y);
+    z.push_back(p.z);
+  }
+};
+
+// A block of nx x ny x nz particles at spacing 2r, its first at `corner`.
+Cloud block(glm::ivec3 count, float r, glm::vec3 corner) {
+  Cloud c;
+  for (int k = 0; k < count.z; ++k) {
+    for (int j = 0; j < count.y; ++j) {
+      for (int i = 0; i < count.x; ++i) c.add(corner + 2.0F * r * glm::vec3(i, j, k));
+    }
+  }
+  return c;
+}
+
+// The particles of a lattice at spacing 2r inside a ball.
+Cloud ball(float radius, float r, glm::vec3 centre) {
+  Cloud c;
+  const int n = static_cast<int>(radius / (2.0F * r)) + 1;
+  for (int k = -n; k <= n; ++k) {
+    for (int j = -n; j <= n; ++j) {
+      for (int i = -n; i <= n; ++i) {
+        const glm::vec3 p = 2.0F * r * glm::vec3(i, j, k);
+        if (glm::length(p) <= radius) c.add(centre + p);
+      }
+    }
+  }
+  return c;
+}
+
+TEST(ParticleSurface, MeshesABlockOfParticlesClosedAndOutwardFacing) {
+  const float r = 0.01F;
+  const Cloud c = block({12, 7, 9}, r, glm::vec3(0.3F, -0.2F, 1.0F));
+  for (const FieldKind field : {FieldKind::ZhuBridson2005, FieldKind::ColourField}) {
+    ParticleSurfaceDesc d;
+    d.particle_radius = r;
+    d.field = field;
+    ParticleSurfaceStats stats;
+    const auto mesh = particle_surface(c.x, c.y, c.z, d, nullptr, &stats);
+    ASSERT_TRUE(mesh) << mesh.error().message;
+    const auto check = check_closed_and_oriented(*mesh);
+    EXPECT_EQ(check.open_edges, 0U) << to_string(field);
+    EXPECT_EQ(check.overused_edges, 0U) << to_string(field);
+    EXPECT_EQ(check.misoriented_edges, 0U) << to_string(field);
+    EXPECT_EQ(check.euler_characteristic, 2) << to_string(field);
+    // The block's particles stand for (12 x 7 x 9) cubes of side 2r: the mesh's volume is theirs
+    // within the rounding of its edges and corners (the fields round a box's edges by about r).
+    const double volume = 12.0 * 7.0 * 9.0 * 8.0 * r * r * r;
+    EXPECT_NEAR(mesh->volume() / volume, 1.0, 0.12) << to_string(field);
+    // Normals face out: from the block's centre towards the vertex, on the whole.
+    const glm::vec3 centre = glm::vec3(0.3F, -0.2F, 1.0F) + r * glm::vec3(11.0F, 6.0F, 8.0F);
+    for (std::size_t i = 0; i < mesh->positions.size(); ++i) {
+      ASSERT_GT(glm::dot(mesh->normals[i], mesh->positions[i] - centre), 0.0F) << to_string(field);
+    }
+    EXPECT_GT(stats.blocks, 0U);
+    EXPECT_GT(stats.surface_blocks, 0U);
+    EXPECT_LE(stats.surface_blocks, stats.blocks + 7 * stats.blocks);
+  }
+}
+
+TEST(ParticleSurface, MeshesABallOfParticlesNearItsArea) {
+  const float r = 0.005F, radius = 0.1F;
+  const Cloud c = ball(radius, r, glm::vec3(0.02F, 0.5F, -0.1F));
+  ParticleSurfaceDesc d;
+  d.particle_radius = r;
+  const auto mesh = particle_surface(c.x, c.y, c.z, d);
+  ASSERT_TRUE(mesh);
+  const auto check = check_closed_and_oriented(*mesh);
+  EXPECT_EQ(check.open_edges, 0U);
+  EXPECT_EQ(check.misoriented_edges, 0U);
+  EXPECT_EQ(check.euler_characteristic, 2);
+  // The particles fill the ball's volume (one cube of side 2r each): the surface is the ball's
+  // within a particle's radius.
+  const double equivalent = std::cbrt(static_cast<double>(c.x.size()) * 8.0 * r * r * r * 3.0 / (4.0 * std::numbers::pi));
+  EXPECT_NEAR(std::sqrt(mesh->area() / (4.0 * std::numbers::pi)), equivalent, r);
+  EXPECT_NEAR(std::cbrt(mesh->volume() * 3.0 / (4.0 * std::numbers::pi)), equivalent, r);
+}
+
+TEST(ParticleSurface, SeparatesDropsFartherApartThanTheKernel) {
+  const float r = 0.01F;
+  Cloud c = ball(0.05F, r, glm::vec3(0.0F));
+  const Cloud other = ball(0.05F, r, glm::vec3(0.2F, 0.0F, 0.0F));
+  c.x.insert(c.x.end(), other.x.begin(), other.x.end());
+  c.y.insert(c.y.end(), other.y.begin(), other.y.end());
+  c.z.insert(c.z.end(), other.z.begin(), other.z.end());
+  ParticleSurfaceDesc d;
+  d.particle_radius = r;
+  const auto mesh = particle_surface(c.x, c.y, c.z, d);
+  ASSERT_TRUE(mesh);
+  EXPECT_EQ(check_closed_and_oriented(*mesh).euler_characteristic, 4);  // two spheres
+}
+
+TEST(ParticleSurface, GivesTheSameMeshOnAnyThreadCount) {
+  const Cloud c = ball(0.12F, 0.006F, glm::vec3(0.5F));
+  ParticleSurfaceDesc d;
+  d.particle_radius = 0.006F;
+  d.voxel = 0.004F;
+  TaskSystem two(2), three(3);
+  const auto one = particle_surface(c.x, c.y, c.z, d), a = particle_surface(c.x, c.y, c.z, d, &two),
+             b = particle_surface(c.x, c.y, c.z, d, &three);
+  ASSERT_TRUE(one && a && b);
+  EXPECT_EQ(one->positions, a->positions);
+  EXPECT_EQ(one->triangles, a->triangles);
+  EXPECT_EQ(one->positions, b->positions);
+  EXPECT_EQ(one->normals, b->normals);
+}
+
+TEST(ParticleSurface, RefusesBadInputNamingIt) {
+  Cloud c = block({3, 3, 3}, 0.01F, glm::vec3(0.0F));
+  ParticleSurfaceDesc d;
+  d.particle_radius = 0.01F;
+  c.y[13] = std::nanf("");
+  auto m = particle_surface(c.x, c.y, c.z, d);
+  ASSERT_FALSE(m);
+  EXPECT_NE(m.error().message.find("particle 13"), std::string::npos) << m.error().message;
+  c.y[13] = 0.0F;
+  d.particle_radius = -1.0F;
+  EXPECT_FALSE(particle_surface(c.x, c.y, c.z, d));
+  d.particle_radius = 0.01F;
+  d.voxel = 1.0e-4F;
+  EXPECT_FALSE(particle_surface(c.x, c.y, c.z, d));  // under r / 8
+  d.voxel = 0.0F;
+  d.kernel_radius = 0.005F;
+  EXPECT_FALSE(particle_surface(c.x, c.y, c.z, d));  // below r
+  d.kernel_radius = 0.0F;
+  c.x[0] = 5.0e5F;  // 50 million voxels across
+  m = particle_surface(c.x, c.y, c.z, d);
+  ASSERT_FALSE(m);
+  EXPECT_NE(m.error().message.find("2^21 voxels"), std::string::npos) << m.error().message;
+  c.x[0] = 30.0F;  // fine, and far: two pieces
+  d.max_blocks = 10;
+  m = particle_surface(c.x, c.y, c.z, d);
+  ASSERT_FALSE(m);
+  EXPECT_NE(m.error().message.find("max_blocks"), std::string::npos) << m.error().message;
+  const std::vector<float> none;
+  const auto empty = particle_surface(none, none, none, d);
+  ASSERT_TRUE(empty);
+  EXPECT_TRUE(empty->triangles.empty());
+}
+
+TEST(MeshFiles, ReadBackAsTheSameMesh) {
+  const Cloud c = block({4, 4, 4}, 0.01F, glm::vec3(0.1F));
+  ParticleSurfaceDesc d;
+  d.particle_radius = 0.01F;
+  const auto mesh = particle_surface(c.x, c.y, c.z, d);
+  ASSERT_TRUE(mesh);
+  const auto obj = obj_from_text(mesh_bytes(*mesh, MeshFormat::Obj));
+  const auto ply = ply_from_bytes(mesh_bytes(*mesh, MeshFormat::Ply));
+  ASSERT_TRUE(obj && ply);
+  EXPECT_EQ(ply->positions, mesh->positions);  // binary: exact
+  EXPECT_EQ(ply->triangles, mesh->triangles);
+  EXPECT_EQ(obj->triangles, mesh->triangles);
+  ASSERT_EQ(obj->positions.size(), mesh->positions.size());
+  for (std::size_t i = 0; i < mesh->positions.size(); ++i) EXPECT_EQ(obj->positions[i], mesh->positions[i]);  // %.9g round-trips
+  EXPECT_FALSE(mesh_format_for("surface.stl"));
+  EXPECT_TRUE(mesh_format_for("SURFACE.PLY"));
+}
+
+}  // namespace
+}  // namespace kinema::surface
