@@ -4,10 +4,12 @@
 //   MarchingCubesSphere/N: a sphere's signed distance (radius 0.4 of the box) sampled on N^3 nodes,
 //     meshed at 0; the grid is built once, outside the timing (issue 6's peer: VTK's flying edges
 //     on the same grid, about 25 ms at 128^3 on one thread on these machines).
-//   ParticleSurface/N/T: N particles on a lattice of spacing 2r (r = 5 mm) jittered by up to 0.3 r, a
-//     column twice as high as it is wide, to a Zhu-Bridson surface at voxel r and R = 4r on T
+//   ParticleSurface/N/T/V: N particles on a lattice of spacing 2r (r = 5 mm) jittered by up to 0.3 r, a
+//     column twice as high as it is wide, to a Zhu-Bridson surface at voxel V / 10 r and R = 4r on T
 //     threads: sampling, marching cubes and welding (the peer: OpenVDB's particles to level set plus
 //     volumeToMesh, about 0.4-0.5 s per 100 k particles on one thread).
+//   VtkFlyingEdgesSphere, VtkMarchingCubesSphere, OpenVdbParticleSurface: the peers on the same
+//     input, where libvtk9-dev and libopenvdb-dev are installed (bench/CMakeLists.txt).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -17,6 +19,7 @@
 #include "kinema/core/task.h"
 #include "kinema/surface/marching_cubes.h"
 #include "kinema/surface/particle_surface.h"
+#include "surface_peers.h"
 
 namespace {
 
@@ -39,21 +42,31 @@ surface::ScalarGrid sphere(int n) {
 void MarchingCubesSphere(benchmark::State& state) {
   const auto g = sphere(static_cast<int>(state.range(0)));
   TaskSystem tasks(static_cast<int>(state.range(1)));
-  std::size_t triangles = 0;
+  std::size_t triangles = 0, vertices = 0;
   for (auto _ : state) {
     auto mesh = surface::marching_cubes(g, 0.0F, &tasks);
     triangles = mesh->triangles.size();
+    vertices = mesh->positions.size();
     benchmark::DoNotOptimize(mesh);
   }
   state.counters["triangles"] = static_cast<double>(triangles);
+  state.counters["vertices"] = static_cast<double>(vertices);
 }
 BENCHMARK(MarchingCubesSphere)->Args({128, 1})->Args({128, 2})->Args({256, 1})->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void ParticleSurface(benchmark::State& state) {
-  const auto n = static_cast<std::size_t>(state.range(0));
-  const float r = 0.005F;
-  const int side = static_cast<int>(std::cbrt(static_cast<double>(n) / 2.0));
+constexpr float kRadius = 0.005F;
+
+struct Column {
   std::vector<float> x, y, z;
+};
+
+Column column(std::size_t n) {
+  const float r = kRadius;
+  const int side = static_cast<int>(std::cbrt(static_cast<double>(n) / 2.0));
+  Column col;
+  auto& x = col.x;
+  auto& y = col.y;
+  auto& z = col.z;
   Pcg32 rng(11);
   for (std::size_t i = 0; i < n; ++i) {
     const auto a = static_cast<int>(i % static_cast<std::size_t>(side)), b = static_cast<int>((i / static_cast<std::size_t>(side)) % static_cast<std::size_t>(side));
@@ -62,19 +75,65 @@ void ParticleSurface(benchmark::State& state) {
     z.push_back(2.0F * r * static_cast<float>(b) + 0.3F * r * static_cast<float>(rng.uniform(-1.0, 1.0)));
     y.push_back(2.0F * r * static_cast<float>(c) + 0.3F * r * static_cast<float>(rng.uniform(-1.0, 1.0)));
   }
+  return col;
+}
+
+void ParticleSurface(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const Column col = column(n);
+  const auto &x = col.x, &y = col.y, &z = col.z;
   surface::ParticleSurfaceDesc d;
-  d.particle_radius = r;
+  d.particle_radius = kRadius;
+  d.voxel = 0.1F * static_cast<float>(state.range(2)) * kRadius;
   TaskSystem tasks(static_cast<int>(state.range(1)));
-  std::size_t triangles = 0;
+  std::size_t triangles = 0, vertices = 0;
   for (auto _ : state) {
     auto mesh = surface::particle_surface(x, y, z, d, &tasks);
     triangles = mesh->triangles.size();
+    vertices = mesh->positions.size();
     benchmark::DoNotOptimize(mesh);
   }
   state.counters["triangles"] = static_cast<double>(triangles);
+  state.counters["vertices"] = static_cast<double>(vertices);
   state.counters["particles_per_second"] = benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(ParticleSurface)->Args({100000, 1})->Args({100000, 2})->Args({1000000, 1})->Args({1000000, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(ParticleSurface)
+    ->Args({100000, 1, 10})->Args({100000, 2, 10})->Args({100000, 1, 20})->Args({100000, 2, 20})
+    ->Args({1000000, 1, 10})->Args({1000000, 2, 10})->Args({1000000, 1, 20})->Args({1000000, 2, 20})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+#if KINEMA_BENCH_VTK
+template <bool Flying>
+void VtkSphere(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const auto g = sphere(n);
+  bench::VtkSurface vtk(g.values, n, g.spacing, Flying, static_cast<int>(state.range(1)));
+  bench::PeerMesh mesh;
+  for (auto _ : state) mesh = vtk.run();
+  state.counters["triangles"] = static_cast<double>(mesh.triangles);
+  state.counters["vertices"] = static_cast<double>(mesh.vertices);
+}
+void VtkFlyingEdgesSphere(benchmark::State& state) { VtkSphere<true>(state); }
+void VtkMarchingCubesSphere(benchmark::State& state) { VtkSphere<false>(state); }
+BENCHMARK(VtkFlyingEdgesSphere)->Args({128, 1})->Args({128, 2})->Args({256, 1})->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(VtkMarchingCubesSphere)->Args({128, 1})->Args({256, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
+#endif
+
+#if KINEMA_BENCH_OPENVDB
+// Spheres of radius range(2) / 10 r on a lattice of voxel range(3) / 10 r: 2r (the particle spacing) at
+// voxel r (Kinema's default), and 3r at voxel 2r (OpenVDB rasterises no sphere under 1.5 voxels).
+void OpenVdbParticleSurface(benchmark::State& state) {
+  const Column col = column(static_cast<std::size_t>(state.range(0)));
+  const float radius = 0.1F * static_cast<float>(state.range(2)) * kRadius, voxel = 0.1F * static_cast<float>(state.range(3)) * kRadius;
+  bench::PeerMesh mesh;
+  for (auto _ : state) mesh = bench::openvdb_particle_surface(col.x, col.y, col.z, radius, voxel, static_cast<int>(state.range(1)));
+  state.counters["triangles"] = static_cast<double>(mesh.triangles);
+  state.counters["vertices"] = static_cast<double>(mesh.vertices);
+  state.counters["particles_per_second"] = benchmark::Counter(static_cast<double>(state.range(0)), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(OpenVdbParticleSurface)
+    ->Args({100000, 1, 20, 10})->Args({100000, 2, 20, 10})->Args({100000, 1, 30, 20})->Args({100000, 2, 30, 20})
+    ->Args({1000000, 1, 20, 10})->Args({1000000, 2, 20, 10})->Args({1000000, 1, 30, 20})->Args({1000000, 2, 30, 20})->Unit(benchmark::kMillisecond)->UseRealTime();
+#endif
 
 }  // namespace
 

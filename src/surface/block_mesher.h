@@ -9,6 +9,7 @@
 // seven above it; vertices are numbered block by block in a fixed order, whatever the thread count.
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -73,43 +74,73 @@ inline void mesh_block(const BlockNodes& b, float iso, const glm::vec3& base, fl
   out.cells.clear();
   out.edge_vertex.assign(kOwnedEdges, kNoVertex);
   const float inv_spacing = 1.0F / spacing;
-  // Vertices: the lower node in the block and the upper one within the grid.
-  for (int z = 0; z < kBlock && z <= b.hi.z; ++z) {
-    for (int y = 0; y < kBlock && y <= b.hi.y; ++y) {
-      for (int x = 0; x < kBlock && x <= b.hi.x; ++x) {
-        const float f0 = b.at(x, y, z);
-        const bool in0 = f0 < iso;
-        for (int a = 0; a < 3; ++a) {
-          glm::ivec3 m(x, y, z);
-          ++m[a];
-          if (m[a] > b.hi[a]) continue;
-          const float f1 = b.at(m.x, m.y, m.z);
-          if ((f1 < iso) == in0) continue;
-          const float t = (iso - f0) / (f1 - f0);
-          glm::vec3 p(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
-          p[a] += t;
-          const glm::vec3 g = glm::mix(node_gradient(b, {x, y, z}, inv_spacing), node_gradient(b, m, inv_spacing), t);
-          const float len = glm::length(g);
-          out.edge_vertex[static_cast<std::size_t>((x + kBlock * (y + kBlock * z)) * 3 + a)] =
-              static_cast<std::uint16_t>(out.positions.size());
-          out.positions.push_back(base + spacing * p);
-          out.normals.push_back(len > 0.0F ? g / len : glm::vec3(0.0F, 1.0F, 0.0F));
-        }
+  // Each rim row's inside nodes as bits (bit k: local x = k - 1), once: the rows' masks give every
+  // cell's case, every crossing edge and every row that can be skipped.
+  std::array<std::uint16_t, kRim * kRim> mask;
+  for (int r = 0; r < kRim * kRim; ++r) {
+    unsigned m = 0;
+    for (int k = 0; k < kRim; ++k) m |= (b.v[static_cast<std::size_t>(r * kRim + k)] < iso ? 1U : 0U) << static_cast<unsigned>(k);
+    mask[static_cast<std::size_t>(r)] = static_cast<std::uint16_t>(m);
+  }
+  // The mask of local row (y, z), shifted so that bit x is local x.
+  const auto row_mask = [&](int y, int z) -> unsigned { return mask[static_cast<std::size_t>((y + 1) + kRim * (z + 1))] >> 1U; };
+  constexpr unsigned kOwned = (1U << kBlock) - 1;  // x = 0 .. kBlock - 1
+  // The vertices of one row of owned nodes (fixed y and z), x by x and each x along x, y, z: the lower
+  // node in the block and the upper one within the grid.
+  const auto row_vertices = [&](int y, int z) {
+    const unsigned m = row_mask(y, z);
+    const unsigned owned = kOwned & ((2U << static_cast<unsigned>(std::min(b.hi.x, kBlock))) - 1U);
+    std::array<unsigned, 3> crossing{
+        (m ^ (m >> 1U)) & owned & ((1U << static_cast<unsigned>(std::max(b.hi.x, 0))) - 1U),  // x + 1 <= hi.x
+        y + 1 <= b.hi.y ? (m ^ row_mask(y + 1, z)) & owned : 0U,
+        z + 1 <= b.hi.z ? (m ^ row_mask(y, z + 1)) & owned : 0U};
+    for (unsigned any = crossing[0] | crossing[1] | crossing[2]; any != 0; any &= any - 1U) {
+      const int x = std::countr_zero(any);
+      for (int a = 0; a < 3; ++a) {
+        if (((crossing[static_cast<std::size_t>(a)] >> static_cast<unsigned>(x)) & 1U) == 0) continue;
+        glm::ivec3 m1(x, y, z);
+        ++m1[a];
+        const float f0 = b.at(x, y, z), f1 = b.at(m1.x, m1.y, m1.z);
+        const float t = (iso - f0) / (f1 - f0);
+        glm::vec3 p(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
+        p[a] += t;
+        const glm::vec3 g = glm::mix(node_gradient(b, {x, y, z}, inv_spacing), node_gradient(b, m1, inv_spacing), t);
+        const float len = glm::length(g);
+        out.edge_vertex[static_cast<std::size_t>((x + kBlock * (y + kBlock * z)) * 3 + a)] = static_cast<std::uint16_t>(out.positions.size());
+        out.positions.push_back(base + spacing * p);
+        out.normals.push_back(len > 0.0F ? g / len : glm::vec3(0.0F, 1.0F, 0.0F));
       }
     }
-  }
-  // Cells.
-  for (int z = 0; z < b.cells.z; ++z) {
-    for (int y = 0; y < b.cells.y; ++y) {
-      for (int x = 0; x < b.cells.x; ++x) {
-        unsigned cube = 0;
-        for (int c = 0; c < 8; ++c) {
-          const glm::ivec3 o = corner_offset(c);
-          if (b.at(x + o.x, y + o.y, z + o.z) < iso) cube |= 1U << static_cast<unsigned>(c);
-        }
-        if (cube == 0 || cube == 255) continue;
-        out.cells.push_back({static_cast<std::uint16_t>(x + kBlock * (y + kBlock * z)), static_cast<std::uint8_t>(cube)});
-      }
+  };
+  // A row of cells (fixed y and z), from the masks of its four node rows (corner c = x | 2y | 4z);
+  // nothing when those rows are all on one side (then the row of owned nodes has no crossing edge
+  // either, and with_vertices skips it too).
+  const auto row_cells = [&](int y, int z, bool with_vertices) {
+    const unsigned full = (2U << static_cast<unsigned>(b.cells.x)) - 1U;  // nodes 0 .. cells.x
+    const unsigned m00 = row_mask(y, z) & full, m10 = row_mask(y + 1, z) & full, m01 = row_mask(y, z + 1) & full,
+                   m11 = row_mask(y + 1, z + 1) & full;
+    if ((m00 | m10 | m01 | m11) == 0 || (m00 & m10 & m01 & m11) == full) return;
+    if (with_vertices) row_vertices(y, z);
+    for (int x = 0; x < b.cells.x; ++x) {
+      const auto u = static_cast<unsigned>(x);
+      const unsigned cube = ((m00 >> u) & 3U) | (((m10 >> u) & 3U) << 2U) | (((m01 >> u) & 3U) << 4U) | (((m11 >> u) & 3U) << 6U);
+      if (cube == 0 || cube == 255) continue;
+      out.cells.push_back({static_cast<std::uint16_t>(x + kBlock * (y + kBlock * z)), static_cast<std::uint8_t>(cube)});
+    }
+  };
+  if (b.cells == glm::ivec3(kBlock)) {
+    // A whole block (all its cells, so its owned nodes' upper neighbours exist): a row of cells that
+    // is all on one side owns no crossing edge either, and both are skipped together.
+    for (int z = 0; z < kBlock; ++z) {
+      for (int y = 0; y < kBlock; ++y) row_cells(y, z, true);
+    }
+  } else {
+    // At a grid's far faces: owned nodes without cells (the faces' own edges) are visited too.
+    for (int z = 0; z < kBlock && z <= b.hi.z; ++z) {
+      for (int y = 0; y < kBlock && y <= b.hi.y; ++y) row_vertices(y, z);
+    }
+    for (int z = 0; z < b.cells.z; ++z) {
+      for (int y = 0; y < b.cells.y; ++y) row_cells(y, z, false);
     }
   }
   if (out.positions.empty()) out.edge_vertex.clear();

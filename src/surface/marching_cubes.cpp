@@ -2,14 +2,17 @@
 // SPDX-FileCopyrightText: Kinema contributors
 #include "kinema/surface/marching_cubes.h"
 
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 
 #include "block_mesher.h"
 #include "kinema/core/assert.h"
 #include "kinema/core/task.h"
 #include "kinema/core/triangle_mesh.h"
+#include "particles/vectorise.h"
 
 namespace kinema::surface {
 
@@ -152,6 +155,33 @@ CubeCase build_case(unsigned inside) {
   return result;
 }
 
+// One row of nodes: for each block along it, bit 0 if any of its nine nodes (its eight and the next
+// block's first) is inside, bit 1 if any is outside; and whether any value is not finite (v - v is NaN
+// for an infinity or a NaN). The flags go through a byte row first so that the compares vectorise.
+KINEMA_WIDE_CLONES KINEMA_SELECTS_VECTORISE bool row_segments(const float* row, int n, float iso, std::uint8_t* flags,
+                                                              std::uint8_t* segments) {
+  int bad = 0;
+  for (int x = 0; x < n; ++x) {
+    flags[x] = row[x] < iso ? 1 : 2;
+    bad |= row[x] - row[x] != 0.0F ? 1 : 0;
+  }
+  int b = 0, x0 = 0;
+  for (; x0 + detail::kBlock < n; ++b, x0 += detail::kBlock) {  // eight flags as one word, folded
+    std::uint64_t w;
+    std::memcpy(&w, flags + x0, sizeof w);
+    w |= w >> 32U;
+    w |= w >> 16U;
+    w |= w >> 8U;
+    segments[b] = static_cast<std::uint8_t>((w | flags[x0 + detail::kBlock]) & 3U);
+  }
+  for (; x0 < n; ++b, x0 += detail::kBlock) {
+    std::uint8_t code = 0;
+    for (int x = x0; x < n; ++x) code |= flags[x];
+    segments[b] = code;
+  }
+  return bad != 0;
+}
+
 }  // namespace
 
 const std::array<CubeCase, 256>& cube_cases() {
@@ -184,13 +214,15 @@ Result<SurfaceMesh> marching_cubes(const ScalarGrid& grid, float iso, TaskSystem
   }
   if (!(grid.spacing > 0.0F) || !std::isfinite(grid.spacing)) return fail("marching cubes: the spacing must be positive");
   if (!std::isfinite(iso)) return fail("marching cubes: the iso value is not finite");
-  for (std::size_t i = 0; i < count; ++i) {
-    if (!std::isfinite(grid.values[i])) {
+  const auto first_bad_node = [&]() -> Status {
+    for (std::size_t i = 0; i < count; ++i) {
+      if (std::isfinite(grid.values[i])) continue;
       const std::size_t x = i % static_cast<std::size_t>(dims.x), y = (i / static_cast<std::size_t>(dims.x)) % static_cast<std::size_t>(dims.y),
                         z = i / (static_cast<std::size_t>(dims.x) * static_cast<std::size_t>(dims.y));
       return fail("marching cubes: the value at node (" + std::to_string(x) + ", " + std::to_string(y) + ", " + std::to_string(z) + ") is not finite");
     }
-  }
+    return {};
+  };
   (void)cube_cases();  // built before the threads need it
   TaskSystem inline_tasks(1);
   TaskSystem& ts = tasks != nullptr ? *tasks : inline_tasks;
@@ -200,6 +232,21 @@ Result<SurfaceMesh> marching_cubes(const ScalarGrid& grid, float iso, TaskSystem
   const glm::ivec3 nb = (dims + detail::kBlock - 1) / detail::kBlock;
   const auto blocks = static_cast<std::size_t>(nb.x) * static_cast<std::size_t>(nb.y) * static_cast<std::size_t>(nb.z);
   std::vector<detail::BlockMesh> meshes(blocks);
+  std::atomic<bool> bad{false};
+  // Which rows of which blocks have nodes on both sides (a pass over the values in memory order).
+  std::vector<std::uint8_t> segments(static_cast<std::size_t>(nb.x) * static_cast<std::size_t>(dims.y) * static_cast<std::size_t>(dims.z));
+  ts.parallel_for(static_cast<std::size_t>(dims.z), 4, [&](std::size_t begin, std::size_t end) {
+    std::vector<std::uint8_t> flags(static_cast<std::size_t>(dims.x));
+    for (std::size_t z = begin; z < end; ++z) {
+      for (std::size_t y = 0; y < static_cast<std::size_t>(dims.y); ++y) {
+        const std::size_t r = y + static_cast<std::size_t>(dims.y) * z;
+        if (row_segments(&grid.values[r * static_cast<std::size_t>(dims.x)], dims.x, iso, flags.data(), &segments[r * static_cast<std::size_t>(nb.x)])) {
+          bad.store(true, std::memory_order_relaxed);
+        }
+      }
+    }
+  });
+  if (bad.load()) return tl::unexpected(first_bad_node().error());
   ts.parallel_for(blocks, 4, [&](std::size_t begin, std::size_t end) {
     detail::BlockNodes nodes;
     for (std::size_t j = begin; j < end; ++j) {
@@ -211,26 +258,25 @@ Result<SurfaceMesh> marching_cubes(const ScalarGrid& grid, float iso, TaskSystem
       nodes.cells = glm::clamp(cells - g0, glm::ivec3(0), glm::ivec3(detail::kBlock));
       // The block's own nodes and the layer above them decide whether anything crosses.
       const glm::ivec3 top = glm::min(glm::ivec3(detail::kBlock), nodes.hi);
-      bool any_in = false, any_out = false;
+      std::uint8_t code = 0;
       for (int z = 0; z <= top.z; ++z) {
         for (int y = 0; y <= top.y; ++y) {
-          const float* row = &grid.values[static_cast<std::size_t>(g0.x) +
-                                          static_cast<std::size_t>(dims.x) * (static_cast<std::size_t>(g0.y + y) + static_cast<std::size_t>(dims.y) * static_cast<std::size_t>(g0.z + z))];
-          for (int x = 0; x <= top.x; ++x) {
-            const bool in = row[x] < iso;
-            any_in |= in;
-            any_out |= !in;
-          }
+          code |= segments[static_cast<std::size_t>(bc.x) + static_cast<std::size_t>(nb.x) * (static_cast<std::size_t>(g0.y + y) + static_cast<std::size_t>(dims.y) * static_cast<std::size_t>(g0.z + z))];
         }
       }
-      if (!(any_in && any_out)) continue;
+      if (code != 3) continue;
+      const bool interior = glm::all(glm::greaterThanEqual(g0, glm::ivec3(1))) && glm::all(glm::lessThanEqual(g0 + (detail::kBlock + 1), dims - 1));
       for (int z = -1; z <= detail::kBlock + 1; ++z) {
         const int gz = std::clamp(g0.z + z, 0, dims.z - 1);
         for (int y = -1; y <= detail::kBlock + 1; ++y) {
           const int gy = std::clamp(g0.y + y, 0, dims.y - 1);
           const float* row = &grid.values[static_cast<std::size_t>(dims.x) * (static_cast<std::size_t>(gy) + static_cast<std::size_t>(dims.y) * static_cast<std::size_t>(gz))];
           float* out = &nodes.v[static_cast<std::size_t>(detail::BlockNodes::index(-1, y, z))];
-          for (int x = -1; x <= detail::kBlock + 1; ++x) out[x + 1] = row[std::clamp(g0.x + x, 0, dims.x - 1)];
+          if (interior) {
+            std::memcpy(out, row + (g0.x - 1), sizeof(float) * detail::kRim);
+          } else {
+            for (int x = -1; x <= detail::kBlock + 1; ++x) out[x + 1] = row[std::clamp(g0.x + x, 0, dims.x - 1)];
+          }
         }
       }
       detail::mesh_block(nodes, iso, grid.origin + grid.spacing * glm::vec3(g0), grid.spacing, meshes[j]);
