@@ -9,13 +9,17 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <thread>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "kinema/core/task.h"
 #include "kinema/particles/frame_io.h"
 #include "kinema/particles/scene_json.h"
 #include "kinema/sph/scene.h"
+#include "kinema/surface/mesh_io.h"
 
 namespace kinema::cli {
 
@@ -24,7 +28,8 @@ CLI::App* add_run_command(CLI::App& app, RunOptions& o) {
   cmd->footer(
       "Writes DIR/frame_00000.ply per frame with --out DIR: for a particle scene binary PLY (x y z, vx vy vz,\n"
       "sRGB colour and alpha, size) or .csv; for a fluid scene (\"format\": \"kinema-fluid\") binary PLY\n"
-      "(x y z, vx vy vz, density, pressure) or legacy VTK for ParaView (--format vtk). Prints a JSON summary\n"
+      "(x y z, vx vy vz, density, pressure) or legacy VTK for ParaView (--format vtk), and where the scene has\n"
+      "a \"surface\" object also DIR/surface_00000.ply (or .obj), the fluid's surface mesh. Prints a JSON summary\n"
       "{\"scene\", \"frames\", \"particles\", \"seconds\", ...}. A progress bar goes to stderr when it is a\n"
       "terminal. A bad scene gets an error naming the JSON path of the bad field, exit status 2, and nothing\n"
       "written; a simulation that blows up stops with the step and the particle named (status 3), keeping\n"
@@ -78,6 +83,18 @@ int run_fluid(const RunOptions& o) {
   if (run->left_out() > 0) {
     std::cerr << "kinema run: warning: " << run->left_out() << " fluid particles were placed inside a solid and left out\n";
   }
+  // A scene's "surface" asks for a mesh of the fluid beside every frame (docs/surface.md); checked
+  // before anything is written.
+  std::optional<surface::SurfaceOutput> surface_out;
+  if (!scene->surface_json.empty()) {
+    auto so = surface::surface_output_from_json(scene->surface_json, scene->fluid.particle_radius);
+    if (!so) return fail_with(o.scene + ": " + so.error().message);
+    const std::vector<float> none;
+    if (auto ok = surface::particle_surface(none, none, none, so->desc); !ok) return fail_with(o.scene + ": surface: " + ok.error().message);
+    surface_out = *so;
+  }
+  TaskSystem mesh_tasks(std::max(1, scene->fluid.threads));
+  double surface_seconds = 0.0, surface_triangles = 0.0;
   if (!o.out.empty()) {
     if (auto ok = make_folder(o.out); !ok) return fail_with(ok.error().message);
   }
@@ -104,6 +121,17 @@ int run_fluid(const RunOptions& o) {
       if (auto ok = sph::write_fluid_frame((std::filesystem::path(o.out) / name).string(), run->fluid(), format); !ok) {
         return fail_with(ok.error().message);
       }
+      if (surface_out) {
+        const auto mesh_start = std::chrono::steady_clock::now();
+        const auto& st = run->fluid().store();
+        auto mesh = surface::particle_surface(st.column(particles::Column::PositionX), st.column(particles::Column::PositionY),
+                                              st.column(particles::Column::PositionZ), surface_out->desc, &mesh_tasks);
+        if (!mesh) return fail_with(o.scene + ": frame " + std::to_string(f) + ": surface: " + mesh.error().message, 3);
+        surface_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - mesh_start).count();
+        surface_triangles += static_cast<double>(mesh->triangles.size());
+        std::snprintf(name, sizeof name, "surface_%05d.%s", f, surface_out->format == surface::MeshFormat::Obj ? "obj" : "ply");
+        if (auto ok = surface::write_mesh((std::filesystem::path(o.out) / name).string(), *mesh); !ok) return fail_with(ok.error().message);
+      }
     }
     progress(bar, f + 1, frames, run->fluid().size());
   }
@@ -126,6 +154,11 @@ int run_fluid(const RunOptions& o) {
   if (!o.out.empty()) {
     summary["out"] = o.out;
     summary["format"] = o.format;
+    if (surface_out) {
+      summary["surfaceFormat"] = surface_out->format == surface::MeshFormat::Obj ? "obj" : "ply";
+      summary["meanSurfaceTriangles"] = surface_triangles / std::max(frames, 1);
+      summary["surfaceSeconds"] = surface_seconds;
+    }
   }
   std::cout << summary.dump() << "\n";
   return 0;

@@ -151,7 +151,7 @@ Result<FluidScene> fluid_scene_from_json_text(std::string_view text, const std::
   const json j = json::parse(text, nullptr, false);
   if (j.is_discarded()) return fail("not valid JSON");
   if (!j.is_object()) return wrong("(the file)", "an object", j);
-  KINEMA_TRY(known(j, "", {"format", "version", "name", "description", "fps", "frames", "fluid", "boundaries", "blocks", "inlets", "studio"}));
+  KINEMA_TRY(known(j, "", {"format", "version", "name", "description", "fps", "frames", "fluid", "boundaries", "blocks", "inlets", "studio", "surface"}));
   if (!j.contains("format") || j["format"] != "kinema-fluid") return wrong("format", "\"kinema-fluid\"", j.value("format", json()));
   if (!j.contains("version") || j["version"] != 1) return wrong("version", "1", j.value("version", json()));
   FluidScene s;
@@ -166,6 +166,10 @@ Result<FluidScene> fluid_scene_from_json_text(std::string_view text, const std::
   if (j.contains("fps")) KINEMA_TRY(json_fields::number_in(j["fps"], "fps", s.fps, 1.0F, 10000.0F));
   if (j.contains("frames")) KINEMA_TRY(integer(j["frames"], "frames", s.frames, 1, 10'000'000));
   if (j.contains("fluid")) KINEMA_TRY(fluid_desc(j["fluid"], "fluid", s.fluid));
+  if (j.contains("surface")) {
+    if (!j["surface"].is_object()) return wrong("surface", "an object", j["surface"]);
+    s.surface_json = j["surface"].dump();
+  }
   const auto each = [&](const char* key, const auto& read) -> Status {
     if (!j.contains(key)) return {};
     if (!j[key].is_array()) return wrong(key, "an array", j[key]);

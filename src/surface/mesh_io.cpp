@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cstdio>
 
+#include "core/json_fields.h"
 #include "kinema/core/bytes.h"
 #include "kinema/core/file.h"
 
@@ -64,6 +65,31 @@ Status write_mesh(const std::string& path, const SurfaceMesh& mesh) {
   const auto format = mesh_format_for(path);
   if (!format) return tl::unexpected(format.error());
   return write_file_atomically(path, mesh_bytes(mesh, *format));
+}
+
+Result<SurfaceOutput> surface_output_from_json(std::string_view json_text, float particle_radius, const std::string& path) {
+  using json_fields::json;
+  const json j = json::parse(json_text, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) return fail(path + ": expected an object");
+  KINEMA_TRY(json_fields::known(j, path, {"voxel", "kernelRadius", "field", "iso", "format"}));
+  SurfaceOutput out;
+  out.desc.particle_radius = particle_radius;
+  if (j.contains("voxel")) KINEMA_TRY(json_fields::number_in(j["voxel"], path + ".voxel", out.desc.voxel, particle_radius / 8.0F, 64.0F * particle_radius));
+  if (j.contains("kernelRadius")) {
+    KINEMA_TRY(json_fields::number_in(j["kernelRadius"], path + ".kernelRadius", out.desc.kernel_radius, particle_radius, 64.0F * particle_radius));
+  }
+  if (j.contains("field") && (!j["field"].is_string() || !field_kind_from_string(j["field"].get<std::string>(), out.desc.field))) {
+    return json_fields::wrong(path + ".field", "\"zhu-bridson\" or \"colour\"", j["field"]);
+  }
+  if (j.contains("iso")) KINEMA_TRY(json_fields::number_in(j["iso"], path + ".iso", out.desc.iso, 0.01F, 0.99F));
+  if (j.contains("format")) {
+    if (j["format"] == "obj") {
+      out.format = MeshFormat::Obj;
+    } else if (j["format"] != "ply") {
+      return json_fields::wrong(path + ".format", "\"ply\" or \"obj\"", j["format"]);
+    }
+  }
+  return out;
 }
 
 }  // namespace kinema::surface

@@ -193,8 +193,8 @@ file(WRITE ${TMP}/fast_fluid.json "{\"format\": \"kinema-fluid\", \"version\": 1
 expect(RC 3 ERR "fast_fluid.json: frame 0: the fluid blew up at step 1 .*particle [0-9]+ at" ARGS run ${TMP}/fast_fluid.json)
 
 # --- surfaces: kinema mesh ---------------------------------------------------------------------
-# A frame of the dam break (8000 particles, a 0.1 m cube of water at rest) meshed: its volume is the
-# cube's, 1e-3 m^3, within 5% (the fields round its edges); OBJ text and binary PLY.
+# A frame of the dam break (8000 particles, a 0.1 x 0.2 x 0.05 m column of water at rest) meshed: its
+# volume is the column's, 1e-3 m^3, within 5% (the fields round its edges); OBJ text and binary PLY.
 file(REMOVE ${TMP}/surface.obj ${TMP}/surface.ply ${TMP}/nosurface.obj)
 expect(RC 0 OUT "\"particles\":8000,.*\"triangles\":[1-9][0-9]*,.*\"volume\":0\\.(0009[5-9]|0010[0-4])"
        ARGS mesh ${TMP}/dam/frame_00000.ply --radius 0.0025 --out ${TMP}/surface.obj)
@@ -216,4 +216,22 @@ file(WRITE ${TMP}/nan_points.ply "ply\nformat ascii 1.0\nelement vertex 2\nprope
 expect(RC 2 ERR "nan_points.ply: .*vertex 1" ARGS mesh ${TMP}/nan_points.ply --radius 0.0025 --out ${TMP}/nosurface.obj)
 if(EXISTS ${TMP}/nosurface.obj OR EXISTS ${TMP}/nosurface.stl)
   message(SEND_ERROR "FAILED: kinema mesh wrote a file for bad input")
+endif()
+# The dam break's scene asks for its surface: kinema run wrote one mesh per frame beside the frames.
+foreach(f 0 1 2)
+  if(NOT EXISTS ${TMP}/dam/surface_0000${f}.ply)
+    message(SEND_ERROR "FAILED: kinema run wrote no surface_0000${f}.ply")
+  endif()
+endforeach()
+file(READ ${TMP}/dam/surface_00002.ply ply LIMIT 100)
+if(NOT ply MATCHES "^ply\nformat binary_little_endian 1.0\ncomment Kinema surface\nelement vertex [1-9][0-9]*\n")
+  message(SEND_ERROR "FAILED: the run's surface PLY begins ${ply}")
+endif()
+file(REMOVE_RECURSE ${TMP}/badsurface)
+file(WRITE ${TMP}/bad_surface.json "{\"format\": \"kinema-fluid\", \"version\": 1, \"surface\": {\"voxel\": \"big\"}, \"blocks\": [{\"min\": [0,0,0], \"max\": [0.1,0.1,0.1]}]}")
+expect(RC 2 ERR "bad_surface.json: surface.voxel: expected a number" ARGS run ${TMP}/bad_surface.json --out ${TMP}/badsurface)
+file(WRITE ${TMP}/typo_surface.json "{\"format\": \"kinema-fluid\", \"version\": 1, \"surface\": {\"feild\": \"colour\"}, \"blocks\": [{\"min\": [0,0,0], \"max\": [0.1,0.1,0.1]}]}")
+expect(RC 2 ERR "typo_surface.json: surface.feild: not a field here" ARGS run ${TMP}/typo_surface.json --out ${TMP}/badsurface)
+if(EXISTS ${TMP}/badsurface)
+  message(SEND_ERROR "FAILED: a scene with a bad surface created its output folder")
 endif()

@@ -181,3 +181,35 @@ TEST(MeshFiles, ReadBackAsTheSameMesh) {
 
 }  // namespace
 }  // namespace kinema::surface
+
+namespace kinema::surface {
+namespace {
+
+TEST(SurfaceOutput, ReadsASceneSurfaceObjectAndNamesItsBadFields) {
+  const auto out = surface_output_from_json(R"({"voxel": 0.002, "kernelRadius": 0.012, "field": "colour", "iso": 0.6, "format": "obj"})", 0.003F);
+  ASSERT_TRUE(out) << out.error().message;
+  EXPECT_EQ(out->desc.particle_radius, 0.003F);
+  EXPECT_EQ(out->desc.voxel, 0.002F);
+  EXPECT_EQ(out->desc.kernel_radius, 0.012F);
+  EXPECT_EQ(out->desc.field, FieldKind::ColourField);
+  EXPECT_EQ(out->desc.iso, 0.6F);
+  EXPECT_EQ(out->format, MeshFormat::Obj);
+  const auto defaults = surface_output_from_json("{}", 0.003F);
+  ASSERT_TRUE(defaults);
+  EXPECT_EQ(defaults->format, MeshFormat::Ply);
+  EXPECT_EQ(defaults->desc.field, FieldKind::ZhuBridson2005);
+  for (const auto& [text, message] : std::vector<std::pair<std::string, std::string>>{
+           {R"({"iso": 2})", "surface.iso: expected a number from"},
+           {R"({"field": "smooth"})", "surface.field: expected \"zhu-bridson\" or \"colour\", found \"smooth\""},
+           {R"({"format": "stl"})", "surface.format: expected \"ply\" or \"obj\""},
+           {R"({"voxel": 1e-6})", "surface.voxel: expected a number from"},
+           {R"({"colour": true})", "surface.colour: not a field here"},
+           {"[1]", "surface: expected an object"}}) {
+    const auto bad = surface_output_from_json(text, 0.003F);
+    ASSERT_FALSE(bad) << text;
+    EXPECT_NE(bad.error().message.find(message), std::string::npos) << bad.error().message;
+  }
+}
+
+}  // namespace
+}  // namespace kinema::surface

@@ -44,6 +44,9 @@ struct FluidScene {
   std::vector<FluidInlet> inlets;
   float fps = 60.0F;  ///< Frames per simulated second.
   int frames = 120;   ///< Frames `kinema run` writes unless told otherwise.
+  /// The scene's "surface" object as JSON text (empty: none): how `kinema run` meshes every frame,
+  /// read by kinema::surface::surface_output_from_json (docs/surface.md).
+  std::string surface_json;
 };
 
 /// Reads a scene from JSON text; errors name the JSON path. Mesh files are relative to base.
