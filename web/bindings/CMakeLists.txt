@@ -6,11 +6,11 @@ if(KINEMA_WASM_THREADS)
   # The studio's fluid page on a cross-origin isolated page: the fluid bindings alone, on threads.
   # A pool of 3 workers is started with the module (a thread started later would need the browser's
   # event loop, which a blocked caller never returns to), so a world takes at most 4 threads.
-  # Built from the sources the fluid needs (core, the particle store, sph), not by linking kinema::sph:
+  # Built from the sources the fluid needs (core, the particle store, sph, surface), not by linking kinema::sph:
   # its dependencies (particles, anim with tinygltf, curve) would be compiled a second time, with
   # atomics, for nothing the fluid calls (about 5 minutes of the CI's 2 cores).
   set(_fluid_sources fluid_bindings.cpp ${PROJECT_SOURCE_DIR}/src/particles/store.cpp)
-  foreach(_lib kinema_core kinema_sph)
+  foreach(_lib kinema_core kinema_sph kinema_surface)
     get_target_property(_src ${_lib} SOURCES)
     get_target_property(_dir ${_lib} SOURCE_DIR)
     list(TRANSFORM _src PREPEND ${_dir}/)
@@ -35,7 +35,7 @@ endif()
 
 add_executable(kinema_web anim_bindings.cpp curve_bindings.cpp particles_bindings.cpp fluid_bindings.cpp bench_bindings.cpp ${PROJECT_SOURCE_DIR}/tests/tools/curve_sample_hash.cpp)
 target_include_directories(kinema_web PRIVATE ${PROJECT_SOURCE_DIR}/tests/tools ${PROJECT_SOURCE_DIR}/bench)
-target_link_libraries(kinema_web PRIVATE kinema::anim kinema::particles kinema::sph)
+target_link_libraries(kinema_web PRIVATE kinema::anim kinema::particles kinema::sph kinema::surface)
 set_target_properties(kinema_web PROPERTIES SUFFIX ".mjs" RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/web)
 target_link_options(kinema_web PRIVATE --bind -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createKinema
                     -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=web,worker,node -sFILESYSTEM=0)

@@ -5,7 +5,7 @@
 // back as Float32Array views over the fluid's own columns (capacity() floats each, the live
 // particles first), so the page draws them without copying. Ask for the views again after every
 // step: the Z-order sort permutes the columns by swapping their buffers, and allocations can grow
-// wasm memory (which detaches old views).
+// wasm memory (which detaches old views). The fluid's surface mesh comes back the same way.
 #include <emscripten/bind.h>
 #include <emscripten/val.h>
 
@@ -23,6 +23,7 @@
 #include "kinema/core/triangle_mesh.h"
 #include "store_view.h"
 #include "kinema/sph/scene.h"
+#include "kinema/surface/particle_surface.h"
 
 namespace kinema::web {
 namespace {
@@ -140,11 +141,47 @@ class FluidWorld {
     }
     return emscripten::val(emscripten::typed_memory_view(wall_.size(), wall_.data()));
   }
+  /// Meshes the fluid's surface as it is now (docs/surface.md): voxel and kernel radius in metres (0:
+  /// the defaults, r and 4r), field "zhu-bridson" or "colour". The triangle count, or -1 with the
+  /// error in surfaceError(); then surfacePositions(), surfaceNormals() (3 floats a vertex) and
+  /// surfaceIndices() (3 a triangle) are views of the mesh until the next call.
+  int surface(double voxel, double kernel_radius, const std::string& field) {
+    surface_error_.clear();
+    if (!run_) return 0;
+    surface::ParticleSurfaceDesc d;
+    d.particle_radius = scene_.fluid.particle_radius;
+    d.voxel = static_cast<float>(voxel);
+    d.kernel_radius = static_cast<float>(kernel_radius);
+    if (!surface::field_kind_from_string(field, d.field)) {
+      surface_error_ = "field: expected zhu-bridson or colour, found \"" + field + "\"";
+      return -1;
+    }
+    const auto& st = run_->fluid().store();
+    auto mesh = surface::particle_surface(st.column(Column::PositionX), st.column(Column::PositionY), st.column(Column::PositionZ), d,
+                                          run_->fluid().desc().tasks);
+    if (!mesh) {
+      surface_error_ = mesh.error().message;
+      return -1;
+    }
+    mesh_ = std::move(*mesh);
+    return static_cast<int>(mesh_.triangles.size());
+  }
+  std::string surfaceError() const { return surface_error_; }
+  emscripten::val surfacePositions() const { return float_view(mesh_.positions); }
+  emscripten::val surfaceNormals() const { return float_view(mesh_.normals); }
+  emscripten::val surfaceIndices() const {
+    return emscripten::val(emscripten::typed_memory_view(mesh_.triangles.size() * 3, mesh_.triangles.empty() ? nullptr : mesh_.triangles[0].data()));
+  }
 
  private:
+  static emscripten::val float_view(const std::vector<glm::vec3>& v) {
+    return emscripten::val(emscripten::typed_memory_view(v.size() * 3, v.empty() ? nullptr : &v[0].x));
+  }
   FluidScene scene_;
   std::optional<FluidRun> run_;
   std::vector<float> wall_;
+  surface::SurfaceMesh mesh_;
+  std::string surface_error_;
 };
 
 }  // namespace
@@ -169,7 +206,12 @@ EMSCRIPTEN_BINDINGS(kinema_sph) {
       .function("time", &FluidWorld::time)
       .function("stats", &FluidWorld::stats)
       .function("column", &FluidWorld::column)
-      .function("boundary", &FluidWorld::boundary);
+      .function("boundary", &FluidWorld::boundary)
+      .function("surface", &FluidWorld::surface)
+      .function("surfaceError", &FluidWorld::surfaceError)
+      .function("surfacePositions", &FluidWorld::surfacePositions)
+      .function("surfaceNormals", &FluidWorld::surfaceNormals)
+      .function("surfaceIndices", &FluidWorld::surfaceIndices);
 }
 
 }  // namespace kinema::web

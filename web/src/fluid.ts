@@ -8,8 +8,12 @@
 // orbit. The panel switches solver, linear solver, kernel and neighbour structure and edits the
 // fluid's numbers; any change restarts the scene from its edited JSON.
 //
+// Drawn as spheres, or as the liquid's surface: a mesh of the particles made by the engine every
+// drawn frame (Zhu and Bridson's field, marching cubes: docs/surface.md).
+//
 // URL flags: ?scene=NAME, ?autoplay=0 (the simulation advances only when a test asks it to),
-// ?radius=R (the particle radius in metres, instead of the studio's default for the scene).
+// ?radius=R (the particle radius in metres, instead of the studio's default for the scene),
+// ?draw=surface (the mesh instead of the spheres).
 import GUI from 'lil-gui';
 import * as THREE from 'three';
 
@@ -52,6 +56,8 @@ const state = {
   scene: initial in scenes ? initial : 'dam-break',
   playing: params.get('autoplay') !== '0',
   colour: 'speed' as 'speed' | 'density' | 'pressure',
+  draw: (params.get('draw') === 'surface' ? 'surface' : 'spheres') as 'spheres' | 'surface',
+  surfaceField: 'zhu-bridson' as 'zhu-bridson' | 'colour',
   size: 1,
   walls: false,
   pushRadius: 0.03,
@@ -155,6 +161,54 @@ const spheres = new THREE.Mesh(sphereGeometry, sphereMaterial);
 spheres.frustumCulled = false;
 scene.add(spheres);
 
+// The liquid's surface: the engine's mesh copied into buffers kept from frame to frame (grown by
+// half when too small), drawn up to its index count.
+const surfaceGeometry = new THREE.BufferGeometry();
+const surfaceMesh = new THREE.Mesh(
+  surfaceGeometry,
+  new THREE.MeshStandardMaterial({ color: 0x2f7fd0, roughness: 0.18, metalness: 0.05, side: THREE.DoubleSide }),
+);
+surfaceMesh.frustumCulled = false;
+surfaceMesh.visible = false;
+scene.add(surfaceMesh);
+let surfaceTriangles = 0;
+let surfaceMs = 0;
+function uploadSurface(): void {
+  const t0 = performance.now();
+  const triangles = world.surface(0, 0, state.surfaceField);
+  surfaceMs = performance.now() - t0;
+  if (triangles < 0) {
+    errorEl.textContent = world.surfaceError();
+    surfaceTriangles = 0;
+    return;
+  }
+  const positions = world.surfacePositions(), normals = world.surfaceNormals(), indices = world.surfaceIndices();
+  let p = surfaceGeometry.getAttribute('position') as THREE.BufferAttribute | undefined;
+  if (!p || p.array.length < positions.length) {
+    const size = Math.ceil(positions.length * 1.5);
+    p = new THREE.BufferAttribute(new Float32Array(size), 3).setUsage(THREE.DynamicDrawUsage);
+    surfaceGeometry.dispose();  // the old buffers, before new ones are made
+    surfaceGeometry.setAttribute('position', p);
+    surfaceGeometry.setAttribute('normal', new THREE.BufferAttribute(new Float32Array(size), 3).setUsage(THREE.DynamicDrawUsage));
+  }
+  let ix = surfaceGeometry.getIndex();
+  if (!ix || ix.array.length < indices.length) {
+    ix = new THREE.BufferAttribute(new Uint32Array(Math.ceil(indices.length * 1.5)), 1).setUsage(THREE.DynamicDrawUsage);
+    surfaceGeometry.setIndex(ix);
+  }
+  const n = surfaceGeometry.getAttribute('normal') as THREE.BufferAttribute;
+  (p.array as Float32Array).set(positions);
+  (n.array as Float32Array).set(normals);
+  (ix.array as Uint32Array).set(indices);
+  for (const a of [p, n, ix]) {
+    a.clearUpdateRanges();
+    a.addUpdateRange(0, a === ix ? indices.length : positions.length);
+    a.needsUpdate = true;
+  }
+  surfaceGeometry.setDrawRange(0, indices.length);
+  surfaceTriangles = triangles;
+}
+
 // The walls: their boundary particles as points, and each box's edges.
 const wallGeometry = new THREE.BufferGeometry();
 const wallPoints = new THREE.Points(wallGeometry, new THREE.PointsMaterial({ color: 0x56606e, size: 2, sizeAttenuation: false }));
@@ -207,6 +261,9 @@ function upload(): void {
   sphereMaterial.uniforms.lo.value = colourRange.lo;
   sphereMaterial.uniforms.hi.value = colourRange.hi;
   wallPoints.visible = state.walls;
+  spheres.visible = state.draw === 'spheres';
+  surfaceMesh.visible = state.draw === 'surface';
+  if (state.draw === 'surface') uploadSurface();
 }
 
 // The colour scale: speed from 0 and pressure from 0 to their largest value now, density around
@@ -297,7 +354,9 @@ function buildPanel(): void {
   gui.add(state, 'playing').name('play').listen();
   gui.add({ restart: rebuild }, 'restart').name('restart');
   const look = gui.addFolder('Drawing');
-  look.add(state, 'colour', ['speed', 'density', 'pressure']).name('colour by');
+  look.add(state, 'draw', { spheres: 'spheres', 'surface (marching cubes)': 'surface' }).name('draw as');
+  look.add(state, 'surfaceField', { 'Zhu and Bridson 2005': 'zhu-bridson', 'SPH colour field': 'colour' }).name('surface field');
+  look.add(state, 'colour', ['speed', 'density', 'pressure']).name('colour by (spheres)');
   look.add(state, 'size', 0.3, 1.5, 0.05).name('sphere size');
   look.add(state, 'walls').name('boundary particles');
   const mouse = gui.addFolder('Mouse');
@@ -421,7 +480,8 @@ function frame(now: number): void {
       `${world.name()}: ${world.size()} particles on ${world.threads()} thread${world.threads() > 1 ? 's' : ''}` + (world.leftOut() > 0 ? ` (${world.leftOut()} inside solids left out)` : '') +
       `, t = ${s.time.toFixed(3)} s, dt = ${(s.dt * 1000).toFixed(2)} ms, ${s.pressureIterations} iterations, ` +
       `density error ${(s.densityError * 100).toFixed(3)}%; step ${ms.toFixed(1)} ms (${ms > 0 ? (1000 / ms).toFixed(0) : '-'} steps/s, ` +
-      `${ms > 0 ? ((s.dt * 1000) / ms).toFixed(2) : '-'}x real time); colour ${colourRange.lo.toPrecision(4)} .. ${colourRange.hi.toPrecision(4)}`;
+      `${ms > 0 ? ((s.dt * 1000) / ms).toFixed(2) : '-'}x real time); ` +
+      (state.draw === 'surface' ? `surface ${surfaceTriangles} triangles in ${surfaceMs.toFixed(1)} ms` : `colour ${colourRange.lo.toPrecision(4)} .. ${colourRange.hi.toPrecision(4)}`);
   }
   requestAnimationFrame(frame);
 }
@@ -457,6 +517,9 @@ interface Hooks {
   screenOf(i: number): [number, number];
   /** Whether the spheres' instance data (as last uploaded) are the fluid's columns now. */
   drawnMatchesWorld(): boolean;
+  /** The surface as last drawn: its triangles, the indices and positions in the drawn buffers, and
+   *  the engine's time for it, ms. */
+  surface(): { triangles: number; visible: boolean; indices: number[]; positions: number[]; ms: number };
 }
 (window as unknown as { __studio: Hooks }).__studio = {
   ready: true,
@@ -479,6 +542,17 @@ interface Hooks {
   screenOf(i) {
     const [x, y, z] = refreshViews();
     return pageOf(new THREE.Vector3(x[i], y[i], z[i]));
+  },
+  surface() {
+    const p = surfaceGeometry.getAttribute('position') as THREE.BufferAttribute | undefined;
+    const ix = surfaceGeometry.getIndex();
+    return {
+      triangles: surfaceTriangles,
+      visible: surfaceMesh.visible,
+      indices: ix ? Array.from((ix.array as Uint32Array).subarray(0, surfaceTriangles * 3)) : [],
+      positions: p ? Array.from(p.array as Float32Array) : [],
+      ms: surfaceMs,
+    };
   },
   drawnMatchesWorld() {
     const n = world.size();

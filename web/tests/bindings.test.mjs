@@ -146,9 +146,47 @@ test('a fluid world in wasm runs a scene to the same bits as kinema run natively
   assert.ok(stats.steps > 12 && stats.maxSpeed > 0.5, `${stats.steps} steps, ${stats.maxSpeed} m/s`);
   assert.equal(world.time(), stats.time);  // the getters say what the JSON says
   assert.equal(Math.fround(world.dt()), Math.fround(stats.dt));
+
+  // The scene's "surface": kinema run meshed the frame too; the module's mesh of the same particles
+  // is the same, vertex for vertex and bit for bit.
+  const surface = readSurfacePly(path.join(dir, 'out/surface_00011.ply'));
+  const triangles = world.surface(0, 0, 'zhu-bridson');
+  assert.ok(triangles > 100, `${triangles} triangles`);
+  assert.equal(triangles, surface.triangles.length / 3);
+  const positions = world.surfacePositions(), normals = world.surfaceNormals(), indices = world.surfaceIndices();
+  assert.equal(positions.length, surface.vertices.length / 2);
+  let off = 0;
+  for (let v = 0; v < positions.length / 3; v++) {
+    for (let c = 0; c < 3; c++) {
+      if (!Object.is(positions[3 * v + c], surface.vertices[6 * v + c])) off++;
+      if (!Object.is(normals[3 * v + c], surface.vertices[6 * v + 3 + c])) off++;
+    }
+  }
+  assert.equal(off, 0, 'surface values that differ between wasm and native');
+  assert.deepEqual(Array.from(indices), Array.from(surface.triangles));
+  assert.equal(world.surface(0, 0, 'smooth'), -1);
+  assert.match(world.surfaceError(), /field: expected zhu-bridson or colour/);
   world.delete();
   fs.rmSync(dir, { recursive: true, force: true });
 });
+
+// A surface PLY as kinema run writes it: x y z nx ny nz floats per vertex, then uchar 3 and three ints
+// per face.
+function readSurfacePly(file) {
+  const bytes = fs.readFileSync(file);
+  const end = bytes.indexOf('end_header\n') + 'end_header\n'.length;
+  const header = bytes.subarray(0, end).toString();
+  const nv = Number(/element vertex (\d+)/.exec(header)[1]), nf = Number(/element face (\d+)/.exec(header)[1]);
+  const view = new DataView(bytes.buffer, bytes.byteOffset + end);
+  const vertices = new Float32Array(nv * 6);
+  for (let i = 0; i < nv * 6; i++) vertices[i] = view.getFloat32(4 * i, true);
+  const triangles = new Uint32Array(nf * 3);
+  for (let f = 0, at = nv * 24; f < nf; f++, at += 13) {
+    assert.equal(view.getUint8(at), 3);
+    for (let k = 0; k < 3; k++) triangles[3 * f + k] = view.getInt32(at + 1 + 4 * k, true);
+  }
+  return { vertices, triangles };
+}
 
 test('fluid scenes with bad input come back as a message naming the field; a PLY mesh comes back inline', () => {
   const world = new kinema.FluidWorld();

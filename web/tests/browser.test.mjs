@@ -478,6 +478,51 @@ test('the fluid page runs a dam break until the water settles level inside its t
   await page.close();
 });
 
+test('the fluid page draws the water as its surface mesh: closed, around the particles, inside the tank', async () => {
+  const { page, problems } = await open('fluid.html?autoplay=0&scene=dam-break&radius=0.005&draw=surface');
+  const r = await page.evaluate(`(() => {
+    const fluidState = ${fluidState.toString()};
+    const error = window.__studio.frames(20);
+    window.__studio.render();
+    return { error, box: window.__studio.container(), surface: window.__studio.surface(), ...fluidState() };
+  })()`);
+  assert.equal(r.error, '');
+  const { triangles, indices, positions, visible } = r.surface;
+  assert.equal(visible, true);
+  assert.ok(triangles > 500, `${triangles} triangles`);
+  // Closed and consistently wound: every edge is used once each way.
+  const edges = new Map();
+  for (let t = 0; t < triangles; t++) {
+    for (let k = 0; k < 3; k++) {
+      const a = indices[3 * t + k], b = indices[3 * t + ((k + 1) % 3)];
+      edges.set(`${a} ${b}`, (edges.get(`${a} ${b}`) ?? 0) + 1);
+    }
+  }
+  let unmatched = 0;
+  for (const [key, count] of edges) {
+    const [a, b] = key.split(' ');
+    if (count !== 1 || edges.get(`${b} ${a}`) !== 1) unmatched++;
+  }
+  assert.equal(unmatched, 0, 'edges not shared by exactly two triangles running opposite ways');
+  // Around the particles: every vertex within a kernel radius (4r) of the fluid's bounding box, and
+  // inside the tank but for a particle's radius.
+  const lo = [Math.min(...r.x), Math.min(...r.y), Math.min(...r.z)], hi = [Math.max(...r.x), Math.max(...r.y), Math.max(...r.z)];
+  const used = new Set(indices);
+  let far = 0, out = 0;
+  for (const v of used) {
+    for (let c = 0; c < 3; c++) {
+      const p = positions[3 * v + c];
+      if (p < lo[c] - 4 * r.radius || p > hi[c] + 4 * r.radius) far++;
+      if (p < r.box[0][c] - 2 * r.radius || p > r.box[1][c] + 2 * r.radius) out++;
+    }
+  }
+  assert.equal(far, 0, 'surface vertices far from the particles');
+  assert.equal(out, 0, 'surface vertices outside the tank');
+  await page.screenshot({ path: path.join(shots, 'fluid-surface.png') });
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
 test('the fluid page steps on two threads in the threaded module, to the bits of one thread', async () => {
   // The page is cross-origin isolated (vite.config.ts), so ?threads=2 loads public/mt/'s module;
   // ?threads=1 the single-threaded engine. The engine's threads split every pass by particle and
