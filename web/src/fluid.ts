@@ -8,12 +8,13 @@
 // orbit. The panel switches solver, linear solver, kernel and neighbour structure and edits the
 // fluid's numbers; any change restarts the scene from its edited JSON.
 //
-// Drawn as spheres, or as the liquid's surface: a mesh of the particles made by the engine every
-// drawn frame (Zhu and Bridson's field, marching cubes: docs/surface.md).
+// Drawn as spheres, as the liquid's surface (a mesh of the particles made by the engine every drawn
+// frame: Zhu and Bridson's field, marching cubes; docs/surface.md), or as a liquid in screen space
+// (src/ssfr.ts: sphere impostors, smoothed depth, refraction and Fresnel reflection).
 //
 // URL flags: ?scene=NAME, ?autoplay=0 (the simulation advances only when a test asks it to),
 // ?radius=R (the particle radius in metres, instead of the studio's default for the scene),
-// ?draw=surface (the mesh instead of the spheres).
+// ?draw=surface (the mesh instead of the spheres), ?draw=liquid (the screen-space liquid).
 import GUI from 'lil-gui';
 import * as THREE from 'three';
 
@@ -26,6 +27,7 @@ import icosphereUrl from '../../scenes/meshes/icosphere.ply?url';
 import './style.css';
 import { loadFluidEngine, repeatSteps } from './engine';
 import { FrameHud } from './hud';
+import { ScreenSpaceLiquid, type DepthFilter } from './ssfr';
 import { createView3d } from './view3d';
 
 const engine = await loadFluidEngine();
@@ -56,7 +58,7 @@ const state = {
   scene: initial in scenes ? initial : 'dam-break',
   playing: params.get('autoplay') !== '0',
   colour: 'speed' as 'speed' | 'density' | 'pressure',
-  draw: (params.get('draw') === 'surface' ? 'surface' : 'spheres') as 'spheres' | 'surface',
+  draw: (['surface', 'liquid'].includes(params.get('draw') ?? '') ? params.get('draw') : 'spheres') as 'spheres' | 'surface' | 'liquid',
   surfaceField: 'zhu-bridson' as 'zhu-bridson' | 'colour',
   size: 1,
   walls: false,
@@ -209,6 +211,9 @@ function uploadSurface(): void {
   surfaceTriangles = triangles;
 }
 
+// The screen-space liquid, drawn from the spheres' own position attributes.
+const liquid = new ScreenSpaceLiquid(renderer);
+
 // The walls: their boundary particles as points, and each box's edges.
 const wallGeometry = new THREE.BufferGeometry();
 const wallPoints = new THREE.Points(wallGeometry, new THREE.PointsMaterial({ color: 0x56606e, size: 2, sizeAttenuation: false }));
@@ -240,6 +245,7 @@ function bindColumns(): void {
     a.setUsage(THREE.DynamicDrawUsage);
     sphereGeometry.setAttribute(columns[i], a);
   });
+  liquid.bind(sphereGeometry);
 }
 
 function upload(): void {
@@ -261,7 +267,7 @@ function upload(): void {
   sphereMaterial.uniforms.lo.value = colourRange.lo;
   sphereMaterial.uniforms.hi.value = colourRange.hi;
   wallPoints.visible = state.walls;
-  spheres.visible = state.draw === 'spheres';
+  spheres.visible = state.draw === 'spheres';  // (the liquid draws its own impostors)
   surfaceMesh.visible = state.draw === 'surface';
   if (state.draw === 'surface') uploadSurface();
 }
@@ -298,7 +304,9 @@ function drawWalls(): void {
     if (!box) continue;
     const b3 = new THREE.Box3(new THREE.Vector3(...box.min), new THREE.Vector3(...box.max));
     if (boundary.container && container.isEmpty()) container = b3.clone();
-    outlines.add(new THREE.Box3Helper(b3, new THREE.Color(0x8a94a6)));
+    const helper = new THREE.Box3Helper(b3, new THREE.Color(0x8a94a6));
+    (helper.material as THREE.LineBasicMaterial).depthWrite = false;  // an edge hides no water (the liquid's depth test)
+    outlines.add(helper);
   }
   for (const boundary of (edit.boundaries ?? []) as Json[]) {
     if (!boundary.mesh) continue;
@@ -354,11 +362,17 @@ function buildPanel(): void {
   gui.add(state, 'playing').name('play').listen();
   gui.add({ restart: rebuild }, 'restart').name('restart');
   const look = gui.addFolder('Drawing');
-  look.add(state, 'draw', { spheres: 'spheres', 'surface (marching cubes)': 'surface' }).name('draw as');
+  look.add(state, 'draw', { spheres: 'spheres', 'surface (marching cubes)': 'surface', 'liquid (screen space)': 'liquid' }).name('draw as');
   look.add(state, 'surfaceField', { 'Zhu and Bridson 2005': 'zhu-bridson', 'SPH colour field': 'colour' }).name('surface field');
   look.add(state, 'colour', ['speed', 'density', 'pressure']).name('colour by (spheres)');
   look.add(state, 'size', 0.3, 1.5, 0.05).name('sphere size');
   look.add(state, 'walls').name('boundary particles');
+  const wet = gui.addFolder('Liquid (screen space)');
+  wet.add(liquid.look, 'filter', { 'narrow range (Truong and Yuksel 2018)': 'narrow-range', bilateral: 'bilateral', none: 'none' } satisfies Record<string, DepthFilter>).name('depth filter');
+  wet.add(liquid.look, 'iterations', 0, 6, 1).name('filter passes');
+  wet.add(liquid.look, 'filterRadius', 1, 8, 0.5).name('filter radius (r)');
+  wet.add(liquid.look, 'refraction', 0, 3, 0.05).name('refraction');
+  wet.close();
   const mouse = gui.addFolder('Mouse');
   mouse.add(state, 'pushRadius', 0.005, 0.2, 0.005).name('push radius (m)');
   mouse.add(state, 'pushStrength', -200, 400, 5).name('push apart (m/s²)');
@@ -467,12 +481,18 @@ function advance(step: () => string): string {
 }
 const median = (a: number[]) => [...a].sort((x, y) => x - y)[Math.floor(a.length / 2)] ?? 0;
 
+// The view, as spheres or a surface mesh (the scene as it is) or as the screen-space liquid.
+function draw(measure = false): void {
+  if (state.draw === 'liquid') liquid.render(scene, camera, world.size(), world.radius() * state.size, measure);
+  else renderer.render(scene, camera);
+}
+
 let frames = 0;
 function frame(now: number): void {
   hud.frame(now);
   if (state.playing) advance(() => world.step());
   upload();
-  renderer.render(scene, camera);
+  draw(state.draw === 'liquid' && frames % 15 === 14);
   if (++frames % 15 === 0) {
     const s = JSON.parse(world.stats()) as { time: number; dt: number; pressureIterations: number; densityError: number };
     const ms = median(stepTimes);
@@ -481,7 +501,11 @@ function frame(now: number): void {
       `, t = ${s.time.toFixed(3)} s, dt = ${(s.dt * 1000).toFixed(2)} ms, ${s.pressureIterations} iterations, ` +
       `density error ${(s.densityError * 100).toFixed(3)}%; step ${ms.toFixed(1)} ms (${ms > 0 ? (1000 / ms).toFixed(0) : '-'} steps/s, ` +
       `${ms > 0 ? ((s.dt * 1000) / ms).toFixed(2) : '-'}x real time); ` +
-      (state.draw === 'surface' ? `surface ${surfaceTriangles} triangles in ${surfaceMs.toFixed(1)} ms` : `colour ${colourRange.lo.toPrecision(4)} .. ${colourRange.hi.toPrecision(4)}`);
+      (state.draw === 'surface'
+        ? `surface ${surfaceTriangles} triangles in ${surfaceMs.toFixed(1)} ms`
+        : state.draw === 'liquid'
+          ? `liquid passes (ms): ${Object.entries(liquid.passMs).map(([k, v]) => `${k} ${v.toFixed(1)}`).join(', ')}`
+          : `colour ${colourRange.lo.toPrecision(4)} .. ${colourRange.hi.toPrecision(4)}`);
   }
   requestAnimationFrame(frame);
 }
@@ -520,6 +544,12 @@ interface Hooks {
   /** The surface as last drawn: its triangles, the indices and positions in the drawn buffers, and
    *  the engine's time for it, ms. */
   surface(): { triangles: number; visible: boolean; indices: number[]; positions: number[]; ms: number };
+  /** Draws the screen-space liquid, timing its passes, and says how many particles it covers: a
+   *  particle is covered when the smoothed depth has liquid at its centre's pixel and half its
+   *  projected radius left, right, above and below. */
+  liquid(): { particles: number; covered: number; uncovered: number[][]; passMs: Record<string, number>; width: number; height: number };
+  /** The canvas as last drawn, averaged over cols x rows cells: r, g, b (0 .. 255) per cell, top row first. */
+  canvasImage(cols: number, rows: number): number[];
 }
 (window as unknown as { __studio: Hooks }).__studio = {
   ready: true,
@@ -533,7 +563,7 @@ interface Hooks {
   state,
   render() {
     upload();
-    renderer.render(scene, camera);
+    draw();
   },
   drawCount: () => sphereGeometry.instanceCount,
   pointer: () => ({ pushing, velocity: pointerVelocity.toArray(), at: target.toArray() }),
@@ -553,6 +583,45 @@ interface Hooks {
       positions: p ? Array.from(p.array as Float32Array) : [],
       ms: surfaceMs,
     };
+  },
+  liquid() {
+    upload();
+    liquid.render(scene, camera, world.size(), world.radius() * state.size, true);
+    const { width, height, depth } = liquid.readDepth();
+    const [x, y, z] = refreshViews();
+    const n = world.size();
+    const focal = height / (2 * Math.tan(THREE.MathUtils.degToRad(camera.fov) / 2));
+    let covered = 0;
+    const uncovered: number[][] = [];
+    const p = new THREE.Vector3();
+    for (let i = 0; i < n; i++) {
+      p.set(x[i], y[i], z[i]);
+      const distance = p.clone().applyMatrix4(camera.matrixWorldInverse).z;
+      const q = p.project(camera);
+      const px = ((q.x + 1) / 2) * width, py = ((q.y + 1) / 2) * height, half = (0.5 * world.radius() * focal) / Math.max(-distance, 1e-6);
+      const at = (u: number, v: number) => {
+        const ix = Math.min(width - 1, Math.max(0, Math.floor(u))), iy = Math.min(height - 1, Math.max(0, Math.floor(v)));
+        return depth[iy * width + ix] > 0;
+      };
+      if (at(px, py) && at(px - half, py) && at(px + half, py) && at(px, py - half) && at(px, py + half)) covered++;
+      else if (uncovered.length < 10) uncovered.push([x[i], y[i], z[i], px, py, half]);
+    }
+    return { particles: n, covered, uncovered, passMs: { ...liquid.passMs }, width, height };
+  },
+  canvasImage(cols, rows) {
+    const gl = renderer.getContext();
+    const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight, pixels = new Uint8Array(w * h * 4);
+    gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
+    const sums = new Float64Array(cols * rows * 3), counts = new Float64Array(cols * rows);
+    for (let y = 0; y < h; y++) {
+      const row = Math.min(rows - 1, Math.floor(((h - 1 - y) * rows) / h));  // readPixels starts at the bottom
+      for (let x = 0; x < w; x++) {
+        const cell = row * cols + Math.min(cols - 1, Math.floor((x * cols) / w));
+        for (let c = 0; c < 3; c++) sums[3 * cell + c] += pixels[4 * (y * w + x) + c];
+        counts[cell]++;
+      }
+    }
+    return Array.from(sums, (v, i) => Math.round(v / Math.max(1, counts[Math.floor(i / 3)])));
   },
   drawnMatchesWorld() {
     const n = world.size();

@@ -523,6 +523,39 @@ test('the fluid page draws the water as its surface mesh: closed, around the par
   await page.close();
 });
 
+test('the fluid page draws the water as a screen-space liquid that covers every particle, as its golden image', async () => {
+  const { page, problems } = await open('fluid.html?autoplay=0&scene=dam-break&radius=0.005&draw=liquid');
+  const r = await page.evaluate(() => {
+    const error = window.__studio.frames(20);
+    return { error, ...window.__studio.liquid(), image: window.__studio.canvasImage(48, 32) };
+  });
+  await page.screenshot({ path: path.join(shots, 'fluid-liquid.png') });
+  assert.equal(r.error, '');
+  assert.equal(r.particles, 1000);
+  // Each particle's centre and half its radius around it are liquid after the depth smoothing: no
+  // holes where the particles are.
+  assert.equal(r.covered, r.particles, `${r.particles - r.covered} particles not covered: ${JSON.stringify(r.uncovered)}`);
+  for (const [pass, ms] of Object.entries(r.passMs)) assert.ok(Number.isFinite(ms) && ms >= 0, `${pass}: ${ms} ms`);
+  // The drawn canvas, averaged over 48 x 32 cells, against the golden one (UPDATE_GOLDEN=1 rewrites
+  // it; look at build/screenshots/fluid-liquid.png before committing a new one).
+  const golden = path.join(here, 'golden/fluid-liquid.json');
+  if (process.env.UPDATE_GOLDEN) fs.writeFileSync(golden, JSON.stringify(r.image) + '\n');
+  const want = JSON.parse(fs.readFileSync(golden, 'utf8'));
+  assert.equal(r.image.length, want.length);
+  let sum = 0, worst = 0;
+  for (let i = 0; i < want.length; i++) {
+    const d = Math.abs(r.image[i] - want[i]);
+    sum += d;
+    worst = Math.max(worst, d);
+  }
+  // (Drawn twice the same here: 0 and 0. The water's blue halved gives a mean of 0.32 and a worst cell
+  // of 41: the liquid covers a band of the canvas, so the mean is diluted and the worst cell decides.)
+  assert.ok(sum / want.length < 0.1, `mean difference ${(sum / want.length).toFixed(2)} of 255 from the golden image`);
+  assert.ok(worst < 12, `largest cell difference ${worst} of 255 from the golden image`);
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
 test('the fluid page steps on two threads in the threaded module, to the bits of one thread', async () => {
   // The page is cross-origin isolated (vite.config.ts), so ?threads=2 loads public/mt/'s module;
   // ?threads=1 the single-threaded engine. The engine's threads split every pass by particle and
