@@ -31,6 +31,7 @@ CLI::App* add_mesh_command(CLI::App& app, MeshOptions& o) {
   cmd->add_option("--kernel-radius", o.kernel_radius, "the field's kernel radius, metres (default: 4r)");
   cmd->add_option("--field", o.field, "zhu-bridson (default) or colour");
   cmd->add_option("--iso", o.iso, "the colour field's level, 0 .. 1 (default 0.5)");
+  cmd->add_option("--smooth", o.smooth, "Taubin smoothing iterations, 0 (default) .. 100");
   cmd->add_option("--threads", o.threads, "threads (default 1; 0: one per hardware thread)");
   cmd->add_option("--out", o.out, "the surface file, .obj or .ply")->required();
   return cmd;
@@ -49,6 +50,8 @@ int run_mesh_command(const MeshOptions& o) {
   d.voxel = o.voxel;
   d.kernel_radius = o.kernel_radius;
   d.iso = o.iso;
+  d.smoothing_iterations = o.smooth;
+  if (o.smooth < 0 || o.smooth > 100) return error("--smooth: expected 0 .. 100 iterations");
   const auto points = read_ply_points_file(o.particles);
   if (!points) return error(points.error().message);
   const auto start = std::chrono::steady_clock::now();

@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: Kinema contributors
 #include "kinema/surface/marching_cubes.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -202,6 +203,66 @@ double SurfaceMesh::volume() const noexcept {
     sum += glm::dot(a, glm::cross(b, c)) / 6.0;
   }
   return sum;
+}
+
+void taubin_smooth(SurfaceMesh& mesh, int iterations, float lambda, float mu, TaskSystem* tasks) {
+  const std::size_t n = mesh.positions.size();
+  if (iterations <= 0 || n == 0) return;
+  TaskSystem inline_tasks(1);
+  TaskSystem& ts = tasks != nullptr ? *tasks : inline_tasks;
+  // Each vertex's neighbours (the other ends of its edges, each once), as compressed rows.
+  std::vector<std::uint32_t> start(n + 1, 0), adjacent;
+  {
+    std::vector<std::uint64_t> edges;
+    edges.reserve(mesh.triangles.size() * 6);
+    for (const auto& t : mesh.triangles) {
+      for (int k = 0; k < 3; ++k) {
+        const std::uint64_t a = t[static_cast<std::size_t>(k)], b = t[static_cast<std::size_t>((k + 1) % 3)];
+        edges.push_back(a << 32U | b);
+        edges.push_back(b << 32U | a);
+      }
+    }
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    adjacent.resize(edges.size());
+    for (std::size_t e = 0; e < edges.size(); ++e) {
+      ++start[(edges[e] >> 32U) + 1];
+      adjacent[e] = static_cast<std::uint32_t>(edges[e]);
+    }
+    for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
+  }
+  std::vector<glm::vec3> next(n);
+  const auto step = [&](float factor) {
+    ts.parallel_for(n, 1024, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t v = begin; v < end; ++v) {
+        const std::uint32_t a = start[v], b = start[v + 1];
+        if (a == b) {
+          next[v] = mesh.positions[v];
+          continue;
+        }
+        glm::vec3 mean(0.0F);
+        for (std::uint32_t k = a; k < b; ++k) mean += mesh.positions[adjacent[k]];
+        mean /= static_cast<float>(b - a);
+        next[v] = mesh.positions[v] + factor * (mean - mesh.positions[v]);
+      }
+    });
+    mesh.positions.swap(next);
+  };
+  for (int i = 0; i < iterations; ++i) {
+    step(lambda);
+    step(mu);
+  }
+  // Normals from the moved triangles (summed in triangle order: the same on any thread count).
+  std::vector<glm::vec3> normals(n, glm::vec3(0.0F));
+  for (const auto& t : mesh.triangles) {
+    const glm::vec3 a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
+    const glm::vec3 area = glm::cross(b - a, c - a);  // twice the area, along the normal
+    for (const auto v : t) normals[v] += area;
+  }
+  for (std::size_t v = 0; v < n; ++v) {
+    const float len = glm::length(normals[v]);
+    if (len > 0.0F) mesh.normals[v] = normals[v] / len;
+  }
 }
 
 Result<SurfaceMesh> marching_cubes(const ScalarGrid& grid, float iso, TaskSystem* tasks) {

@@ -71,7 +71,7 @@ Result<SurfaceOutput> surface_output_from_json(std::string_view json_text, float
   using json_fields::json;
   const json j = json::parse(json_text, nullptr, false);
   if (j.is_discarded() || !j.is_object()) return fail(path + ": expected an object");
-  KINEMA_TRY(json_fields::known(j, path, {"voxel", "kernelRadius", "field", "iso", "format"}));
+  KINEMA_TRY(json_fields::known(j, path, {"voxel", "kernelRadius", "field", "iso", "format", "smoothing"}));
   SurfaceOutput out;
   out.desc.particle_radius = particle_radius;
   if (j.contains("voxel")) KINEMA_TRY(json_fields::number_in(j["voxel"], path + ".voxel", out.desc.voxel, particle_radius / 8.0F, 64.0F * particle_radius));
@@ -82,6 +82,12 @@ Result<SurfaceOutput> surface_output_from_json(std::string_view json_text, float
     return json_fields::wrong(path + ".field", "\"zhu-bridson\" or \"colour\"", j["field"]);
   }
   if (j.contains("iso")) KINEMA_TRY(json_fields::number_in(j["iso"], path + ".iso", out.desc.iso, 0.01F, 0.99F));
+  if (j.contains("smoothing")) {
+    if (!j["smoothing"].is_number_integer() || j["smoothing"].get<long long>() < 0 || j["smoothing"].get<long long>() > 100) {
+      return json_fields::wrong(path + ".smoothing", "0 .. 100 iterations", j["smoothing"]);
+    }
+    out.desc.smoothing_iterations = j["smoothing"].get<int>();
+  }
   if (j.contains("format")) {
     if (j["format"] == "obj") {
       out.format = MeshFormat::Obj;

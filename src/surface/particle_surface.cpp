@@ -145,6 +145,7 @@ Result<SurfaceMesh> particle_surface(std::span<const float> x, std::span<const f
     return fail("particle surface: kernel_radius must be above particle_radius and at most 64 voxels");
   }
   if (desc.field == FieldKind::ColourField && !(desc.iso > 0.0F && desc.iso < 1.0F)) return fail("particle surface: iso must be in (0, 1)");
+  if (desc.smoothing_iterations < 0 || desc.smoothing_iterations > 100) return fail("particle surface: smoothing_iterations must be 0 .. 100");
   if (x.size() != y.size() || x.size() != z.size()) return fail("particle surface: x, y and z differ in length");
   const std::size_t n = x.size();
   SurfaceMesh empty;
@@ -361,7 +362,9 @@ Result<SurfaceMesh> particle_surface(std::span<const float> x, std::span<const f
     stats->surface_blocks = static_cast<std::uint32_t>(std::count(meshed.begin(), meshed.end(), std::uint8_t{1}));
   }
   const auto neighbour = [&](std::size_t j, glm::ivec3 d) { return above[j][static_cast<std::size_t>(d.x | (d.y << 1) | (d.z << 2))]; };
-  return detail::assemble(meshes, neighbour, ts);
+  SurfaceMesh mesh = detail::assemble(meshes, neighbour, ts);
+  taubin_smooth(mesh, desc.smoothing_iterations, 0.5F, -0.53F, &ts);
+  return mesh;
 }
 
 }  // namespace kinema::surface

@@ -210,6 +210,8 @@ if(NOT ply MATCHES "^ply\nformat binary_little_endian 1.0\ncomment Kinema surfac
 endif()
 expect(RC 2 ERR "kinema mesh: ${TMP}/nowhere.ply: cannot open the file" ARGS mesh ${TMP}/nowhere.ply --radius 0.0025 --out ${TMP}/nosurface.obj)
 expect(RC 2 ERR "particle_radius must be positive" ARGS mesh ${TMP}/dam/frame_00000.ply --radius -1 --out ${TMP}/nosurface.obj)
+expect(RC 0 OUT "\"triangles\":[1-9]" ARGS mesh ${TMP}/dam/frame_00000.ply --radius 0.0025 --smooth 5 --out ${TMP}/surface.obj)
+expect(RC 2 ERR "--smooth: expected 0 .. 100 iterations" ARGS mesh ${TMP}/dam/frame_00000.ply --radius 0.0025 --smooth 101 --out ${TMP}/nosurface.obj)
 expect(RC 2 ERR "--field: expected zhu-bridson or colour, found \"smooth\"" ARGS mesh ${TMP}/dam/frame_00000.ply --radius 0.0025 --field smooth --out ${TMP}/nosurface.obj)
 expect(RC 2 ERR "--out: .*nosurface.stl: expected a .obj or .ply file name" ARGS mesh ${TMP}/dam/frame_00000.ply --radius 0.0025 --out ${TMP}/nosurface.stl)
 file(WRITE ${TMP}/nan_points.ply "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n0 nan 0\n")

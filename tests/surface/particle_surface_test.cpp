@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <set>
+#include <utility>
 #include <vector>
 
 #include "kinema/core/task.h"
@@ -209,6 +211,74 @@ TEST(SurfaceOutput, ReadsASceneSurfaceObjectAndNamesItsBadFields) {
     ASSERT_FALSE(bad) << text;
     EXPECT_NE(bad.error().message.find(message), std::string::npos) << bad.error().message;
   }
+}
+
+}  // namespace
+}  // namespace kinema::surface
+
+namespace kinema::surface {
+namespace {
+
+// The distances of a mesh's vertices from a centre: their mean and standard deviation.
+std::pair<double, double> radial_spread(const SurfaceMesh& mesh, glm::vec3 centre) {
+  double sum = 0.0, sum2 = 0.0;
+  for (const auto& p : mesh.positions) {
+    const double d = glm::length(p - centre);
+    sum += d;
+    sum2 += d * d;
+  }
+  const double n = static_cast<double>(mesh.positions.size()), mean = sum / n;
+  return {mean, std::sqrt(std::max(0.0, sum2 / n - mean * mean))};
+}
+
+// The mesh's bumpiness: the mean distance of a vertex from the mean of its neighbours.
+double roughness(const SurfaceMesh& mesh) {
+  std::vector<std::set<std::uint32_t>> around(mesh.positions.size());
+  for (const auto& t : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) {
+      around[t[k]].insert(t[(k + 1) % 3]);
+      around[t[(k + 1) % 3]].insert(t[k]);
+    }
+  }
+  double sum = 0.0;
+  for (std::size_t v = 0; v < around.size(); ++v) {
+    glm::dvec3 mean(0.0);
+    for (const auto u : around[v]) mean += glm::dvec3(mesh.positions[u]);
+    sum += glm::length(mean / static_cast<double>(around[v].size()) - glm::dvec3(mesh.positions[v]));
+  }
+  return sum / static_cast<double>(around.size());
+}
+
+TEST(TaubinSmoothing, SmoothsAParticleBallWithoutShrinkingItOrChangingItsTriangles) {
+  const float r = 0.005F;
+  const glm::vec3 centre(0.1F, 0.2F, 0.3F);
+  const Cloud c = ball(0.08F, r, centre);
+  ParticleSurfaceDesc d;
+  d.particle_radius = r;
+  d.voxel = 0.5F * r;  // fine enough to show the particles' bumps
+  const auto rough = particle_surface(c.x, c.y, c.z, d);
+  d.smoothing_iterations = 10;
+  TaskSystem two(2);
+  const auto smooth = particle_surface(c.x, c.y, c.z, d), smooth2 = particle_surface(c.x, c.y, c.z, d, &two);
+  ASSERT_TRUE(rough && smooth && smooth2);
+  EXPECT_EQ(smooth->triangles, rough->triangles);
+  EXPECT_EQ(smooth->positions, smooth2->positions);  // any thread count
+  EXPECT_LT(roughness(*smooth), 0.5 * roughness(*rough)) << roughness(*rough) << " -> " << roughness(*smooth);
+  const double mean0 = radial_spread(*rough, centre).first, mean1 = radial_spread(*smooth, centre).first;
+  EXPECT_NEAR(mean1 / mean0, 1.0, 0.01);  // no shrinking to speak of
+  EXPECT_NEAR(smooth->volume() / rough->volume(), 1.0, 0.03);
+  const auto check = check_closed_and_oriented(*smooth);
+  EXPECT_EQ(check.open_edges + check.misoriented_edges, 0U);
+  for (std::size_t i = 0; i < smooth->positions.size(); ++i) {
+    ASSERT_NEAR(glm::length(smooth->normals[i]), 1.0F, 1e-4F);
+    ASSERT_GT(glm::dot(smooth->normals[i], smooth->positions[i] - centre), 0.0F);
+  }
+  // Plain Laplacian smoothing (mu = 0) shrinks the same ball: what Taubin's second step is for.
+  SurfaceMesh laplace = *rough;
+  taubin_smooth(laplace, 10, 0.5F, 0.0F);
+  EXPECT_LT(radial_spread(laplace, centre).first, radial_spread(*smooth, centre).first);
+  d.smoothing_iterations = 101;
+  EXPECT_FALSE(particle_surface(c.x, c.y, c.z, d));
 }
 
 }  // namespace

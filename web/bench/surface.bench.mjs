@@ -29,7 +29,7 @@ try {
       let triangles = 0;
       for (let i = 0; i < n; i++) {
         const t0 = performance.now();
-        triangles = s.world.surface(0, 0, 'zhu-bridson');
+        triangles = s.world.surface(0, 0, 'zhu-bridson', 0);
         mesh.push(performance.now() - t0);
         passes.push(s.liquid().passMs);
       }

@@ -60,6 +60,7 @@ const state = {
   colour: 'speed' as 'speed' | 'density' | 'pressure',
   draw: (['surface', 'liquid'].includes(params.get('draw') ?? '') ? params.get('draw') : 'spheres') as 'spheres' | 'surface' | 'liquid',
   surfaceField: 'zhu-bridson' as 'zhu-bridson' | 'colour',
+  surfaceSmoothing: 0,
   size: 1,
   walls: false,
   pushRadius: 0.03,
@@ -177,7 +178,7 @@ let surfaceTriangles = 0;
 let surfaceMs = 0;
 function uploadSurface(): void {
   const t0 = performance.now();
-  const triangles = world.surface(0, 0, state.surfaceField);
+  const triangles = world.surface(0, 0, state.surfaceField, state.surfaceSmoothing);
   surfaceMs = performance.now() - t0;
   if (triangles < 0) {
     errorEl.textContent = world.surfaceError();
@@ -364,6 +365,7 @@ function buildPanel(): void {
   const look = gui.addFolder('Drawing');
   look.add(state, 'draw', { spheres: 'spheres', 'surface (marching cubes)': 'surface', 'liquid (screen space)': 'liquid' }).name('draw as');
   look.add(state, 'surfaceField', { 'Zhu and Bridson 2005': 'zhu-bridson', 'SPH colour field': 'colour' }).name('surface field');
+  look.add(state, 'surfaceSmoothing', 0, 20, 1).name('surface smoothing (Taubin)');
   look.add(state, 'colour', ['speed', 'density', 'pressure']).name('colour by (spheres)');
   look.add(state, 'size', 0.3, 1.5, 0.05).name('sphere size');
   look.add(state, 'walls').name('boundary particles');

@@ -150,7 +150,7 @@ test('a fluid world in wasm runs a scene to the same bits as kinema run natively
   // The scene's "surface": kinema run meshed the frame too; the module's mesh of the same particles
   // is the same, vertex for vertex and bit for bit.
   const surface = readSurfacePly(path.join(dir, 'out/surface_00011.ply'));
-  const triangles = world.surface(0, 0, 'zhu-bridson');
+  const triangles = world.surface(0, 0, 'zhu-bridson', 0);
   assert.ok(triangles > 100, `${triangles} triangles`);
   assert.equal(triangles, surface.triangles.length / 3);
   const positions = world.surfacePositions(), normals = world.surfaceNormals(), indices = world.surfaceIndices();
@@ -164,7 +164,7 @@ test('a fluid world in wasm runs a scene to the same bits as kinema run natively
   }
   assert.equal(off, 0, 'surface values that differ between wasm and native');
   assert.deepEqual(Array.from(indices), Array.from(surface.triangles));
-  assert.equal(world.surface(0, 0, 'smooth'), -1);
+  assert.equal(world.surface(0, 0, 'smooth', 0), -1);
   assert.match(world.surfaceError(), /field: expected zhu-bridson or colour/);
   world.delete();
   fs.rmSync(dir, { recursive: true, force: true });

@@ -66,6 +66,13 @@ inline constexpr std::array<std::array<std::uint8_t, 2>, 12> kEdgeCorners{{
 /// The 256 cases, built on first use.
 [[nodiscard]] const std::array<CubeCase, 256>& cube_cases();
 
+/// Taubin's smoothing (Taubin 1995, "A signal processing approach to fair surface design"): each
+/// iteration moves every vertex lambda of the way to the mean of its neighbours, then back by mu
+/// (negative) of the way, which smooths bumps without the shrinking of plain Laplacian smoothing; the
+/// normals are then the area-weighted normals of the triangles around each vertex. The triangles do
+/// not change (the mesh stays closed and oriented). iterations >= 0; lambda in (0, 1), mu < -lambda.
+void taubin_smooth(SurfaceMesh& mesh, int iterations, float lambda = 0.5F, float mu = -0.53F, TaskSystem* tasks = nullptr);
+
 /// The mesh of {f = iso} over a grid: a vertex on every lattice edge the level set crosses (shared by
 /// the cubes around that edge), at the linear interpolation of the edge's two values; its normal is
 /// the field's gradient there (central differences at the edge's nodes, one-sided at the grid's faces,

@@ -39,6 +39,8 @@ struct ParticleSurfaceDesc {
   /// At most this many lattice blocks (8^3 cells each) near the particles: a guard against an absurd
   /// spread or voxel (the default, 2^22 blocks, is 2 G nodes).
   std::uint32_t max_blocks = 1U << 22U;
+  /// Taubin smoothing steps applied to the mesh (taubin_smooth), 0 (none, the default) .. 100.
+  int smoothing_iterations = 0;
 };
 
 /// What a particle surface took.
