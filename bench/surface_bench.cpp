@@ -19,6 +19,7 @@
 #include "kinema/core/task.h"
 #include "kinema/surface/marching_cubes.h"
 #include "kinema/surface/particle_surface.h"
+#include "surface_fixtures.h"
 #include "surface_peers.h"
 
 namespace {
@@ -54,33 +55,11 @@ void MarchingCubesSphere(benchmark::State& state) {
 }
 BENCHMARK(MarchingCubesSphere)->Args({128, 1})->Args({128, 2})->Args({256, 1})->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 
-constexpr float kRadius = 0.005F;
-
-struct Column {
-  std::vector<float> x, y, z;
-};
-
-Column column(std::size_t n) {
-  const float r = kRadius;
-  const int side = static_cast<int>(std::cbrt(static_cast<double>(n) / 2.0));
-  Column col;
-  auto& x = col.x;
-  auto& y = col.y;
-  auto& z = col.z;
-  Pcg32 rng(11);
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto a = static_cast<int>(i % static_cast<std::size_t>(side)), b = static_cast<int>((i / static_cast<std::size_t>(side)) % static_cast<std::size_t>(side));
-    const auto c = static_cast<int>(i / (static_cast<std::size_t>(side) * static_cast<std::size_t>(side)));
-    x.push_back(2.0F * r * static_cast<float>(a) + 0.3F * r * static_cast<float>(rng.uniform(-1.0, 1.0)));
-    z.push_back(2.0F * r * static_cast<float>(b) + 0.3F * r * static_cast<float>(rng.uniform(-1.0, 1.0)));
-    y.push_back(2.0F * r * static_cast<float>(c) + 0.3F * r * static_cast<float>(rng.uniform(-1.0, 1.0)));
-  }
-  return col;
-}
+constexpr float kRadius = bench::kSurfaceRadius;
 
 void ParticleSurface(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  const Column col = column(n);
+  const bench::ParticleColumn col = bench::particle_column(n);
   const auto &x = col.x, &y = col.y, &z = col.z;
   surface::ParticleSurfaceDesc d;
   d.particle_radius = kRadius;
@@ -122,7 +101,7 @@ BENCHMARK(VtkMarchingCubesSphere)->Args({128, 1})->Args({256, 1})->Unit(benchmar
 // Spheres of radius range(2) / 10 r on a lattice of voxel range(3) / 10 r: 2r (the particle spacing) at
 // voxel r (Kinema's default), and 3r at voxel 2r (OpenVDB rasterises no sphere under 1.5 voxels).
 void OpenVdbParticleSurface(benchmark::State& state) {
-  const Column col = column(static_cast<std::size_t>(state.range(0)));
+  const bench::ParticleColumn col = bench::particle_column(static_cast<std::size_t>(state.range(0)));
   const float radius = 0.1F * static_cast<float>(state.range(2)) * kRadius, voxel = 0.1F * static_cast<float>(state.range(3)) * kRadius;
   bench::PeerMesh mesh;
   for (auto _ : state) mesh = bench::openvdb_particle_surface(col.x, col.y, col.z, radius, voxel, static_cast<int>(state.range(1)));

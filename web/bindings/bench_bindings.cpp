@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: Kinema contributors
-// Hot loops for the wasm benchmarks (web/bench/curves.bench.mjs): each runs a fixed amount of work
+// Hot loops for the wasm benchmarks (web/bench/curves.bench.mjs, ..., surface.bench.mjs): each runs a fixed amount of work
 // inside wasm and returns a checksum so that nothing is optimised away; JavaScript times the call.
 // The fixtures are those of the native benchmarks (bench/curve_fixtures.h).
 #include <emscripten/bind.h>
@@ -15,6 +15,8 @@
 #include "kinema/particles/integrate.h"
 #include "kinema/particles/scene_json.h"
 #include "particles_fixtures.h"
+#include "surface_fixtures.h"
+#include "kinema/surface/particle_surface.h"
 
 namespace kinema::web {
 namespace {
@@ -136,9 +138,27 @@ double fountain_step(int steps) {
   return stepped;
 }
 
+// The surface benchmark's particle column (bench/surface_fixtures.h), made once per count.
+bench::ParticleColumn& surface_column() {
+  static bench::ParticleColumn c;
+  return c;
+}
+void surface_setup(int n) { surface_column() = bench::particle_column(static_cast<std::size_t>(n)); }
+// The column's Zhu-Bridson surface at voxel `voxel_tenths` / 10 r (R = 4r); returns its triangles.
+double surface_mesh(int voxel_tenths) {
+  const auto& c = surface_column();
+  surface::ParticleSurfaceDesc d;
+  d.particle_radius = bench::kSurfaceRadius;
+  d.voxel = 0.1F * static_cast<float>(voxel_tenths) * bench::kSurfaceRadius;
+  auto mesh = surface::particle_surface(c.x, c.y, c.z, d);
+  return mesh ? static_cast<double>(mesh->triangles.size()) : -1.0;
+}
+
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(kinema_bench) {
+  emscripten::function("benchSurfaceSetup", &surface_setup);
+  emscripten::function("benchSurfaceMesh", &surface_mesh);
   emscripten::function("benchGravitySetup", &gravity_setup);
   emscripten::function("benchGravityStep", &gravity_step);
   emscripten::function("benchFountainSetup", &fountain_setup);
