@@ -8,9 +8,10 @@
 //
 // The 256-case table is generated from the cube's faces rather than typed in: on each face the
 // crossing edges are paired (on an ambiguous face, two inside corners diagonally across, each inside
-// corner is cut off on its own), the pairs chain into closed loops and each loop is fanned into
-// triangles. A face's pairing depends on its four corners alone, so the two cubes that share a face
-// agree on it and the mesh has no cracks. See docs/surface.md.
+// corner is cut off on its own), the pairs chain into closed loops and each loop is split into
+// triangles with no diagonal between two edges of one face (the cube across that face could draw the
+// same diagonal). A face's pairing depends on its four corners alone, so the two cubes that share a
+// face agree on it and the mesh has no cracks. See docs/surface.md.
 #include <array>
 #include <cstdint>
 #include <vector>
