@@ -9,7 +9,7 @@
 //     threads: sampling, marching cubes and welding (the peer: OpenVDB's particles to level set plus
 //     volumeToMesh, about 0.4-0.5 s per 100 k particles on one thread).
 //   VtkFlyingEdgesSphere, VtkMarchingCubesSphere, OpenVdbParticleSurface: the peers on the same
-//     input, where libvtk9-dev and libopenvdb-dev are installed (bench/CMakeLists.txt).
+//     input, where libvtk9-dev and libopenvdb-dev are installed and the build has -DKINEMA_BENCH_PEERS=ON.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
