@@ -93,7 +93,8 @@ int run_fluid(const RunOptions& o) {
     if (auto ok = surface::particle_surface(none, none, none, so->desc); !ok) return fail_with(o.scene + ": surface: " + ok.error().message);
     surface_out = *so;
   }
-  TaskSystem mesh_tasks(std::max(1, scene->fluid.threads));
+  std::optional<TaskSystem> mesh_tasks;  // threads for the meshes, only when the scene asks for them
+  if (surface_out) mesh_tasks.emplace(std::max(1, scene->fluid.threads));
   double surface_seconds = 0.0, surface_triangles = 0.0;
   if (!o.out.empty()) {
     if (auto ok = make_folder(o.out); !ok) return fail_with(ok.error().message);
@@ -125,7 +126,7 @@ int run_fluid(const RunOptions& o) {
         const auto mesh_start = std::chrono::steady_clock::now();
         const auto& st = run->fluid().store();
         auto mesh = surface::particle_surface(st.column(particles::Column::PositionX), st.column(particles::Column::PositionY),
-                                              st.column(particles::Column::PositionZ), surface_out->desc, &mesh_tasks);
+                                              st.column(particles::Column::PositionZ), surface_out->desc, &*mesh_tasks);
         if (!mesh) return fail_with(o.scene + ": frame " + std::to_string(f) + ": surface: " + mesh.error().message, 3);
         surface_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - mesh_start).count();
         surface_triangles += static_cast<double>(mesh->triangles.size());
