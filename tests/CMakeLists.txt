@@ -3,15 +3,21 @@
 # One test executable per module. Natively each test case is its own CTest test; under Emscripten
 # the executable is a .cjs script that ctest runs under node (CMAKE_CROSSCOMPILING_EMULATOR).
 include(GoogleTest)
+option(KINEMA_UNITY_TESTS "Compile each test executable's files as one translation unit" ON)
 
 function(kinema_add_test_suite name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  if(KINEMA_UNITY_TESTS)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  endif()
   if(EMSCRIPTEN)
     set_target_properties(${name} PROPERTIES SUFFIX ".cjs")
-    target_link_options(${name} PRIVATE -sENVIRONMENT=node -sEXIT_RUNTIME=1 -sNODERAWFS=1)
+    # -O1 at link: the objects are compiled at -O3 as everywhere; -O3 at link adds binaryen's wasm-opt
+    # passes, which took 15-45 s per test executable (5 minutes of CI) for a few percent of speed.
+    target_link_options(${name} PRIVATE -sENVIRONMENT=node -sEXIT_RUNTIME=1 -sNODERAWFS=1 -O1)
     add_test(NAME ${name} COMMAND ${name})
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)

@@ -114,8 +114,42 @@ TEST(NeighbourSearch, HandlesDegenerateClouds) {
 }
 
 TEST(NeighbourSearch, TwoThreadsFindTheSameSets) {
+  // 30 000 points, so that both threads get many chunks. Brute force over every pair (9e8 tests)
+  // took minutes under AddressSanitizer: every structure's two-thread sets are checked against one
+  // thread's for every point, and against brute force for every seventh point.
+  const Cloud cloud = random_cloud(30000, 1.0F, 4);
+  constexpr float kRadius = 0.05F;
+  Cloud sample;
+  for (std::size_t i = 0; i < cloud.x.size(); i += 7) sample.add(cloud.x[i], cloud.y[i], cloud.z[i]);
+  NeighbourLists brute_lists;
+  brute_force_neighbours(cloud.points(), sample.points(), kRadius, brute_lists);
+  auto brute = sorted_sets(brute_lists);
+  for (std::size_t k = 0; k < brute.size(); ++k) {  // from other points, each sample finds itself too
+    const auto self = std::find(brute[k].begin(), brute[k].end(), static_cast<std::uint32_t>(k * 7));
+    ASSERT_NE(self, brute[k].end());
+    brute[k].erase(self);
+  }
   TaskSystem tasks(2);
-  expect_same_as_brute_force(random_cloud(30000, 1.0F, 4), 0.05F, &tasks);
+  for (const NeighbourStructure kind : kAll) {
+    auto one = make_neighbour_search(kind);
+    auto two = make_neighbour_search(kind);
+    ASSERT_TRUE(one->build(cloud.points(), kRadius).has_value()) << to_string(kind);
+    ASSERT_TRUE(two->build(cloud.points(), kRadius, &tasks).has_value()) << to_string(kind);
+    NeighbourLists one_lists;
+    NeighbourLists two_lists;
+    one->find_all(one_lists);
+    two->find_all(two_lists, &tasks);
+    ASSERT_EQ(two_lists.size(), cloud.x.size()) << to_string(kind);
+    EXPECT_EQ(two_lists.total(), one_lists.total()) << to_string(kind);
+    const auto want = sorted_sets(one_lists);
+    const auto got = sorted_sets(two_lists);
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      ASSERT_EQ(got[i], want[i]) << to_string(kind) << " point " << i;
+      if (i % 7 == 0) {
+        ASSERT_EQ(got[i], brute[i / 7]) << to_string(kind) << " point " << i;
+      }
+    }
+  }
 }
 
 TEST(NeighbourSearch, QueriesFromOtherPointsMatchBruteForce) {
