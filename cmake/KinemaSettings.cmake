@@ -56,4 +56,7 @@ function(kinema_add_module name)
   target_include_directories(kinema_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include
                              PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(kinema_${name} PUBLIC kinema_settings ${ARG_DEPENDS})
+  if(KINEMA_UNITY_LIBRARIES)
+    set_target_properties(kinema_${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
+  endif()
 endfunction()

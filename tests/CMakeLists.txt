@@ -3,14 +3,13 @@
 # One test executable per module. Natively each test case is its own CTest test; under Emscripten
 # the executable is a .cjs script that ctest runs under node (CMAKE_CROSSCOMPILING_EMULATOR).
 include(GoogleTest)
-option(KINEMA_UNITY_TESTS "Compile each test executable's files as one translation unit" ON)
 
 function(kinema_add_test_suite name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-  if(KINEMA_UNITY_TESTS)
+  if(KINEMA_UNITY_BUILD)
     set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
   endif()
   if(EMSCRIPTEN)

@@ -7,6 +7,7 @@
 #include "kinema/surface/particle_surface.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -17,17 +18,22 @@
 #include "kinema/core/radix_sort.h"
 #include "kinema/core/task.h"
 #include "kinema/sph/kernels.h"
+#include "kinema/sph/neighbours.h"
 #include "particles/vectorise.h"
 
 namespace kinema::surface {
 
-std::string_view to_string(FieldKind k) noexcept { return k == FieldKind::ColourField ? "colour" : "zhu-bridson"; }
+std::string_view to_string(FieldKind k) noexcept {
+  return k == FieldKind::ColourField ? "colour" : k == FieldKind::AnisotropicYuTurk2013 ? "anisotropic" : "zhu-bridson";
+}
 
 bool field_kind_from_string(std::string_view name, FieldKind& k) noexcept {
   if (name == "zhu-bridson") {
     k = FieldKind::ZhuBridson2005;
   } else if (name == "colour" || name == "color") {
     k = FieldKind::ColourField;
+  } else if (name == "anisotropic") {
+    k = FieldKind::AnisotropicYuTurk2013;
   } else {
     return false;
   }
@@ -132,6 +138,131 @@ KINEMA_WIDE_CLONES KINEMA_SELECTS_VECTORISE void splat_colour(const glm::vec3& p
   }
 }
 
+// The eigenvalues (descending) and unit eigenvectors (columns) of a symmetric 3x3 matrix, by cyclic
+// Jacobi rotations (converged to double precision in a few sweeps for 3x3).
+void symmetric_eigen(glm::dmat3 a, glm::dvec3& values, glm::dmat3& vectors) {
+  glm::dmat3 v(1.0);
+  for (int sweep = 0; sweep < 16; ++sweep) {
+    const double off = a[1][0] * a[1][0] + a[2][0] * a[2][0] + a[2][1] * a[2][1];
+    if (off < 1e-30 * (a[0][0] * a[0][0] + a[1][1] * a[1][1] + a[2][2] * a[2][2]) + 1e-300) break;
+    for (const auto& [p, q] : {std::pair{0, 1}, std::pair{0, 2}, std::pair{1, 2}}) {
+      if (a[q][p] == 0.0) continue;
+      const double theta = (a[q][q] - a[p][p]) / (2.0 * a[q][p]);
+      const double t = (theta >= 0.0 ? 1.0 : -1.0) / (std::abs(theta) + std::sqrt(theta * theta + 1.0));
+      const double c = 1.0 / std::sqrt(t * t + 1.0), s = t * c;
+      glm::dmat3 rot(1.0);
+      rot[p][p] = c;
+      rot[q][q] = c;
+      rot[q][p] = s;   // column q, row p
+      rot[p][q] = -s;  // column p, row q
+      a = glm::transpose(rot) * a * rot;
+      v = v * rot;
+    }
+  }
+  std::array<int, 3> idx{0, 1, 2};
+  std::sort(idx.begin(), idx.end(), [&](int i, int j) { return a[i][i] > a[j][j]; });
+  for (int k = 0; k < 3; ++k) {
+    values[k] = a[idx[static_cast<std::size_t>(k)]][idx[static_cast<std::size_t>(k)]];
+    vectors[k] = v[idx[static_cast<std::size_t>(k)]];
+  }
+}
+
+// Yu and Turk's kernels: per particle its moved centre and the matrix G (world units, symmetric) that
+// maps an offset into the kernel's unit ball, with det G.
+struct Anisotropy {
+  std::vector<float> cx, cy, cz;
+  std::vector<glm::mat3> g;
+  std::vector<float> det;
+};
+
+Anisotropy yu_turk(std::span<const float> x, std::span<const float> y, std::span<const float> z, float radius, TaskSystem& ts) {
+  constexpr int kMinNeighbours = 25;
+  constexpr float kStretch = 4.0F, kSmoothing = 0.9F, kIsolated = 0.5F;
+  const auto n = static_cast<std::uint32_t>(x.size());
+  sph::HashedGrid grid;
+  sph::NeighbourLists lists;
+  (void)grid.build(sph::PointSet{x.data(), y.data(), z.data(), n}, radius, &ts);  // (coordinates checked already)
+  grid.find_all(lists, &ts);
+  Anisotropy a;
+  a.cx.resize(n);
+  a.cy.resize(n);
+  a.cz.resize(n);
+  a.g.resize(n);
+  a.det.resize(n);
+  ts.parallel_for(n, 256, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const auto u = static_cast<std::uint32_t>(i);
+      const glm::dvec3 xi(x[i], y[i], z[i]);
+      glm::dvec3 mean = xi;
+      double weights = 1.0;
+      const auto around = lists.of(u);
+      for (const std::uint32_t j : around) {
+        const glm::dvec3 xj(x[j], y[j], z[j]);
+        const double s = glm::length(xj - xi) / radius, w = 1.0 - s * s * s;
+        mean += w * xj;
+        weights += w;
+      }
+      mean /= weights;
+      const glm::dvec3 centre = (1.0 - kSmoothing) * xi + static_cast<double>(kSmoothing) * mean;
+      a.cx[i] = static_cast<float>(centre.x);
+      a.cy[i] = static_cast<float>(centre.y);
+      a.cz[i] = static_cast<float>(centre.z);
+      glm::dvec3 axes(kIsolated * radius);
+      glm::dmat3 frame(1.0);
+      if (around.size() >= kMinNeighbours) {
+        glm::dmat3 cov(0.0);
+        const glm::dvec3 d0 = xi - mean;
+        cov += glm::outerProduct(d0, d0);
+        for (const std::uint32_t j : around) {
+          const glm::dvec3 xj(x[j], y[j], z[j]);
+          const double s = glm::length(xj - xi) / radius, w = 1.0 - s * s * s;
+          const glm::dvec3 d = xj - mean;
+          cov += w * glm::outerProduct(d, d);
+        }
+        cov /= weights;
+        glm::dvec3 values;
+        symmetric_eigen(cov, values, frame);
+        for (int k = 0; k < 3; ++k) axes[k] = radius * std::max(std::sqrt(std::max(values[k], 0.0) / std::max(values[0], 1e-300)), 1.0 / kStretch);
+      }
+      // G = F diag(1 / axes) F^T.
+      const glm::dmat3 g = frame * glm::dmat3(glm::dvec3(1.0 / axes.x, 0, 0), glm::dvec3(0, 1.0 / axes.y, 0), glm::dvec3(0, 0, 1.0 / axes.z)) * glm::transpose(frame);
+      a.g[i] = glm::mat3(g);
+      a.det[i] = static_cast<float>(1.0 / (axes.x * axes.y * axes.z));
+    }
+  });
+  return a;
+}
+
+// One particle's anisotropic kernel into a block's colour sums: g and det in lattice units, p the
+// centre (block-local lattice coordinates); the ellipsoid's bounding box, rows in vector lanes.
+KINEMA_WIDE_CLONES KINEMA_SELECTS_VECTORISE void splat_anisotropic(const glm::vec3& p, const glm::mat3& g, float det, float volume,
+                                                                   float* __restrict sw) {
+  // The half extents of {d : |G d| <= 1} along the axes: the rows' lengths of G^-1.
+  const glm::mat3 inv = glm::inverse(g);
+  const glm::vec3 e(glm::length(glm::vec3(inv[0][0], inv[1][0], inv[2][0])), glm::length(glm::vec3(inv[0][1], inv[1][1], inv[2][1])),
+                    glm::length(glm::vec3(inv[0][2], inv[1][2], inv[2][2])));
+  const int z0 = std::max(0, ceil_small(p.z - e.z)), z1 = std::min(kBlock - 1, floor_small(p.z + e.z));
+  const int y0 = std::max(0, ceil_small(p.y - e.y)), y1 = std::min(kBlock - 1, floor_small(p.y + e.y));
+  if (z0 > z1 || y0 > y1 || p.x + e.x < 0.0F || p.x - e.x > static_cast<float>(kBlock - 1)) return;
+  const float coef = volume * det * static_cast<float>(8.0 / 3.14159265358979323846);  // the cubic spline of support 1
+  const Lanes dx = kLaneX - p.x;
+  const Lanes ax = g[0][0] * dx, ay = g[0][1] * dx, az = g[0][2] * dx;  // G's first column times dx
+  for (int z = z0; z <= z1; ++z) {
+    const float dz = static_cast<float>(z) - p.z;
+    for (int y = y0; y <= y1; ++y) {
+      const float dy = static_cast<float>(y) - p.y;
+      const float bx = g[1][0] * dy + g[2][0] * dz, by = g[1][1] * dy + g[2][1] * dz, bz = g[1][2] * dy + g[2][2] * dz;
+      const Lanes gx = ax + bx, gy = ay + by, gz = az + bz, q2 = gx * gx + gy * gy + gz * gz;
+      Lanes q;
+      for (int k = 0; k < kBlock; ++k) q[k] = __builtin_sqrtf(q2[k]);
+      q = q < 1.0F ? q : 1.0F;
+      const Lanes d = 1.0F - q, near = 6.0F * q * q * q - 6.0F * q * q + 1.0F, far = 2.0F * d * d * d;
+      float* const w_row = sw + kBlock * (y + kBlock * z);
+      store(w_row, load(w_row) + coef * (q <= 0.5F ? near : far));
+    }
+  }
+}
+
 }  // namespace
 
 Result<SurfaceMesh> particle_surface(std::span<const float> x, std::span<const float> y, std::span<const float> z,
@@ -144,7 +275,7 @@ Result<SurfaceMesh> particle_surface(std::span<const float> x, std::span<const f
   if (!std::isfinite(radius) || !(radius > r) || radius > 64.0F * voxel) {
     return fail("particle surface: kernel_radius must be above particle_radius and at most 64 voxels");
   }
-  if (desc.field == FieldKind::ColourField && !(desc.iso > 0.0F && desc.iso < 1.0F)) return fail("particle surface: iso must be in (0, 1)");
+  if (desc.field != FieldKind::ZhuBridson2005 && !(desc.iso > 0.0F && desc.iso < 1.0F)) return fail("particle surface: iso must be in (0, 1)");
   if (desc.smoothing_iterations < 0 || desc.smoothing_iterations > 100) return fail("particle surface: smoothing_iterations must be 0 .. 100");
   if (x.size() != y.size() || x.size() != z.size()) return fail("particle surface: x, y and z differ in length");
   const std::size_t n = x.size();
@@ -172,6 +303,17 @@ Result<SurfaceMesh> particle_surface(std::span<const float> x, std::span<const f
   TaskSystem inline_tasks(1);
   TaskSystem& ts = tasks != nullptr ? *tasks : inline_tasks;
   (void)cube_cases();
+
+  // Yu and Turk's kernels, and their moved centres in place of the particles (weighted means of
+  // neighbours: inside the particles' bounding box).
+  const bool anisotropic = desc.field == FieldKind::AnisotropicYuTurk2013;
+  Anisotropy aniso;
+  if (anisotropic) {
+    aniso = yu_turk(x, y, z, radius, ts);
+    x = aniso.cx;
+    y = aniso.cy;
+    z = aniso.cz;
+  }
 
   // Lattice coordinates (in voxels) and the block each particle sits in; particles sorted by it.
   std::vector<glm::vec3> lat(n);
@@ -258,8 +400,8 @@ Result<SurfaceMesh> particle_surface(std::span<const float> x, std::span<const f
   const float reach_f = radius / voxel, r2 = reach_f * reach_f, inv_r2 = 1.0F / r2;
   const sph::CubicSpline kernel(radius / voxel);
   const float volume = (2.0F * r / voxel) * (2.0F * r / voxel) * (2.0F * r / voxel);  // in voxels^3
-  const bool colour = desc.field == FieldKind::ColourField;
-  const float r_lat = r / voxel, outside = desc.field == FieldKind::ColourField ? desc.iso : radius / voxel;
+  const bool colour = desc.field != FieldKind::ZhuBridson2005;  // a colour field, and iso - c the value
+  const float r_lat = r / voxel, outside = colour ? desc.iso : radius / voxel;
   ts.parallel_for(jobs.size(), 4, [&](std::size_t begin, std::size_t end) {
     std::vector<float> sw(kBlockNodes), sx(kBlockNodes), sy(kBlockNodes), sz(kBlockNodes);
     for (std::size_t j = begin; j < end; ++j) {
@@ -284,7 +426,10 @@ Result<SurfaceMesh> particle_surface(std::span<const float> x, std::span<const f
             }
             for (std::uint32_t k = home_start[h]; k < home_start[h + 1]; ++k) {
               const glm::vec3 p = lat[k] - glm::vec3(n0);  // block-local lattice coordinates
-              if (colour) {
+              if (anisotropic) {
+                const std::uint32_t i = order[k];
+                splat_anisotropic(p, aniso.g[i] * voxel, aniso.det[i] * voxel * voxel * voxel, volume, sw.data());
+              } else if (colour) {
                 splat_colour(p, reach_f, r2, kernel, volume, sw.data());
               } else {
                 splat_zhu_bridson(p, reach_f, r2, inv_r2, sw.data(), sx.data(), sy.data(), sz.data());
@@ -300,7 +445,7 @@ Result<SurfaceMesh> particle_surface(std::span<const float> x, std::span<const f
       for (int i = 0; i < kBlockNodes; ++i) {
         const auto u = static_cast<std::size_t>(i);
         float v;
-        if (desc.field == FieldKind::ColourField) {
+        if (colour) {
           v = desc.iso - sw[u];
         } else if (sw[u] > 0.0F) {
           const glm::vec3 node(static_cast<float>(i % kBlock), static_cast<float>((i / kBlock) % kBlock), static_cast<float>(i / (kBlock * kBlock)));

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "kinema/core/random.h"
 #include "kinema/core/task.h"
 #include "kinema/core/triangle_mesh.h"
 #include "kinema/surface/mesh_io.h"
@@ -279,6 +280,62 @@ TEST(TaubinSmoothing, SmoothsAParticleBallWithoutShrinkingItOrChangingItsTriangl
   EXPECT_LT(radial_spread(laplace, centre).first, radial_spread(*smooth, centre).first);
   d.smoothing_iterations = 101;
   EXPECT_FALSE(particle_surface(c.x, c.y, c.z, d));
+}
+
+}  // namespace
+}  // namespace kinema::surface
+
+namespace kinema::surface {
+namespace {
+
+// A sheet one particle thick, jittered: isotropic kernels make a bump per particle, Yu and Turk's
+// flatten it along the sheet.
+TEST(AnisotropicKernels, FlattenASheetOfParticlesThatIsotropicKernelsLeaveBumpy) {
+  const float r = 0.005F;
+  Cloud c;
+  Pcg32 rng(3);
+  for (int k = 0; k < 8; ++k) {  // PROBE
+    for (int j = 0; j < 24; ++j) {
+      for (int i = 0; i < 24; ++i) {
+        c.add(glm::vec3(2.0F * r * static_cast<float>(i), 2.0F * r * static_cast<float>(k), 2.0F * r * static_cast<float>(j)) +
+              0.3F * r * glm::vec3(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)));
+      }
+    }
+  }
+  ParticleSurfaceDesc d;
+  d.particle_radius = r;
+  d.voxel = 0.5F * r;
+  d.field = FieldKind::ColourField;
+  const auto iso = particle_surface(c.x, c.y, c.z, d);
+  d.field = FieldKind::AnisotropicYuTurk2013;
+  TaskSystem two(2);
+  const auto aniso = particle_surface(c.x, c.y, c.z, d), aniso2 = particle_surface(c.x, c.y, c.z, d, &two);
+  ASSERT_TRUE(iso && aniso && aniso2) << (aniso ? "" : aniso.error().message);
+  EXPECT_EQ(aniso->positions, aniso2->positions);
+  EXPECT_EQ(aniso->triangles, aniso2->triangles);
+  const auto check = check_closed_and_oriented(*aniso);
+  EXPECT_EQ(check.open_edges + check.misoriented_edges + check.overused_edges, 0U);
+  // The top face, away from the sheet's edges: how far its vertices stray from their mean height.
+  const auto top_spread = [&](const SurfaceMesh& m) {
+    double sum = 0.0, sum2 = 0.0;
+    int count = 0;
+    for (std::size_t v = 0; v < m.positions.size(); ++v) {
+      const glm::vec3 p = m.positions[v];
+      if (m.normals[v].y < 0.7F || p.x < 0.05F || p.x > 0.18F || p.z < 0.05F || p.z > 0.18F) continue;
+      sum += p.y;
+      sum2 += static_cast<double>(p.y) * p.y;
+      ++count;
+    }
+    const double mean = sum / count;
+    return std::sqrt(std::max(0.0, sum2 / count - mean * mean));
+  };
+  EXPECT_LT(top_spread(*aniso), 0.5 * top_spread(*iso)) << top_spread(*iso) << " -> " << top_spread(*aniso);
+  EXPECT_LT(roughness(*aniso), roughness(*iso));
+  EXPECT_NEAR(aniso->volume() / iso->volume(), 1.0, 0.25);
+  std::string name(to_string(FieldKind::AnisotropicYuTurk2013));
+  FieldKind k{};
+  EXPECT_TRUE(field_kind_from_string(name, k));
+  EXPECT_EQ(k, FieldKind::AnisotropicYuTurk2013);
 }
 
 }  // namespace

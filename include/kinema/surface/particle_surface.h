@@ -20,8 +20,15 @@ enum class FieldKind : std::uint8_t {
   /// The SPH colour field c(x) = sum_i V_i W(|x - x_i|, R), V_i = (2r)^3 the particles' rest volume and
   /// W the cubic spline; the surface is c = iso (half the interior's 1 by default).
   ColourField,
+  /// Yu and Turk 2013, "Reconstructing surfaces of particle-based fluids using anisotropic kernels": the
+  /// colour field with each particle's kernel stretched along its neighbourhood's principal axes (the
+  /// weighted covariance of the particles within R, weights 1 - (d / R)^3; semi-axes R sqrt(s_k / s_1)
+  /// for its eigenvalues s_1 >= s_2 >= s_3, at least R / 4; under 25 neighbours a ball of R / 2), and
+  /// its centre moved 0.9 of the way to that weighted mean: flat sheets and smooth walls of liquid
+  /// instead of a particle's bump each.
+  AnisotropicYuTurk2013,
 };
-/// "zhu-bridson", "colour".
+/// "zhu-bridson", "colour", "anisotropic".
 [[nodiscard]] std::string_view to_string(FieldKind k) noexcept;
 [[nodiscard]] bool field_kind_from_string(std::string_view name, FieldKind& k) noexcept;
 
@@ -34,7 +41,7 @@ struct ParticleSurfaceDesc {
   /// fluid's default support). r .. 64 voxels.
   float kernel_radius = 0.0F;
   FieldKind field = FieldKind::ZhuBridson2005;
-  /// The colour field's level, 0 .. 1 (ZhuBridson2005's is 0).
+  /// The colour fields' level (ColourField, AnisotropicYuTurk2013), 0 .. 1 (ZhuBridson2005's is 0).
   float iso = 0.5F;
   /// At most this many lattice blocks (8^3 cells each) near the particles: a guard against an absurd
   /// spread or voxel (the default, 2^22 blocks, is 2 G nodes).
