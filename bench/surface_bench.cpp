@@ -57,25 +57,34 @@ BENCHMARK(MarchingCubesSphere)->Args({128, 1})->Args({128, 2})->Args({256, 1})->
 
 constexpr float kRadius = bench::kSurfaceRadius;
 
-void ParticleSurface(benchmark::State& state) {
+void particle_surface_bench(benchmark::State& state, surface::FieldKind field) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const bench::ParticleColumn col = bench::particle_column(n);
   const auto &x = col.x, &y = col.y, &z = col.z;
   surface::ParticleSurfaceDesc d;
   d.particle_radius = kRadius;
   d.voxel = 0.1F * static_cast<float>(state.range(2)) * kRadius;
+  d.field = field;
   TaskSystem tasks(static_cast<int>(state.range(1)));
   std::size_t triangles = 0, vertices = 0;
+  surface::ParticleSurfaceStats stats;
   for (auto _ : state) {
-    auto mesh = surface::particle_surface(x, y, z, d, &tasks);
+    auto mesh = surface::particle_surface(x, y, z, d, &tasks, &stats);
     triangles = mesh->triangles.size();
     vertices = mesh->positions.size();
     benchmark::DoNotOptimize(mesh);
   }
   state.counters["triangles"] = static_cast<double>(triangles);
   state.counters["vertices"] = static_cast<double>(vertices);
+  state.counters["blocks"] = stats.blocks;                 // sampled in all
+  state.counters["held_blocks"] = stats.peak_held_blocks;  // the most held at once
   state.counters["particles_per_second"] = benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate);
 }
+void ParticleSurface(benchmark::State& state) { particle_surface_bench(state, surface::FieldKind::ZhuBridson2005); }
+// Yu and Turk's kernels: a covariance and eigenvectors per particle from its neighbours within 2R
+// (about 270 at rest), and ellipsoids up to 2.5 R long to splat.
+void AnisotropicParticleSurface(benchmark::State& state) { particle_surface_bench(state, surface::FieldKind::AnisotropicYuTurk2013); }
+BENCHMARK(AnisotropicParticleSurface)->Args({100000, 1, 10})->Args({100000, 2, 10})->Args({1000000, 2, 10})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(ParticleSurface)
     ->Args({100000, 1, 10})->Args({100000, 2, 10})->Args({100000, 1, 20})->Args({100000, 2, 20})
     ->Args({1000000, 1, 10})->Args({1000000, 2, 10})->Args({1000000, 1, 20})->Args({1000000, 2, 20})->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -15,6 +15,7 @@ struct MeshOptions {
   float kernel_radius = 0.0F;  ///< 0: 4r
   std::string field = "zhu-bridson";
   float iso = 0.5F;
+  float anisotropic_smoothing = 0.0F;
   int smooth = 0;         ///< Taubin smoothing iterations
   int threads = 1;
   std::string out;

@@ -71,7 +71,7 @@ Result<SurfaceOutput> surface_output_from_json(std::string_view json_text, float
   using json_fields::json;
   const json j = json::parse(json_text, nullptr, false);
   if (j.is_discarded() || !j.is_object()) return fail(path + ": expected an object");
-  KINEMA_TRY(json_fields::known(j, path, {"voxel", "kernelRadius", "field", "iso", "format", "smoothing"}));
+  KINEMA_TRY(json_fields::known(j, path, {"voxel", "kernelRadius", "field", "iso", "anisotropicSmoothing", "format", "smoothing"}));
   SurfaceOutput out;
   out.desc.particle_radius = particle_radius;
   if (j.contains("voxel")) KINEMA_TRY(json_fields::number_in(j["voxel"], path + ".voxel", out.desc.voxel, particle_radius / 8.0F, 64.0F * particle_radius));
@@ -79,9 +79,12 @@ Result<SurfaceOutput> surface_output_from_json(std::string_view json_text, float
     KINEMA_TRY(json_fields::number_in(j["kernelRadius"], path + ".kernelRadius", out.desc.kernel_radius, particle_radius, 64.0F * particle_radius));
   }
   if (j.contains("field") && (!j["field"].is_string() || !field_kind_from_string(j["field"].get<std::string>(), out.desc.field))) {
-    return json_fields::wrong(path + ".field", "\"zhu-bridson\" or \"colour\"", j["field"]);
+    return json_fields::wrong(path + ".field", "\"zhu-bridson\", \"colour\" or \"anisotropic\"", j["field"]);
   }
   if (j.contains("iso")) KINEMA_TRY(json_fields::number_in(j["iso"], path + ".iso", out.desc.iso, 0.01F, 0.99F));
+  if (j.contains("anisotropicSmoothing")) {
+    KINEMA_TRY(json_fields::number_in(j["anisotropicSmoothing"], path + ".anisotropicSmoothing", out.desc.anisotropic_smoothing, 0.0F, 1.0F));
+  }
   if (j.contains("smoothing")) {
     if (!j["smoothing"].is_number_integer() || j["smoothing"].get<long long>() < 0 || j["smoothing"].get<long long>() > 100) {
       return json_fields::wrong(path + ".smoothing", "0 .. 100 iterations", j["smoothing"]);

@@ -3,7 +3,8 @@
 // Particles to a surface. The lattice is cut into blocks of 8^3 nodes; only the blocks within R of a
 // particle are sampled, each by gathering the particles of the blocks around it (the particles are
 // sorted by the block they sit in), so no two threads write one node and the sums run in the same
-// order on any thread count. Memory grows with the liquid's volume (in blocks), not with its box.
+// order on any thread count. The blocks are sampled and meshed a layer at a time, so the field's
+// memory grows with the liquid's cross-section, not with its volume or its box.
 #include "kinema/surface/particle_surface.h"
 
 #include <algorithm>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "block_mesher.h"
+#include "kinema/core/assert.h"
 #include "kinema/core/radix_sort.h"
 #include "kinema/core/task.h"
 #include "kinema/sph/kernels.h"
@@ -167,80 +169,165 @@ void symmetric_eigen(glm::dmat3 a, glm::dvec3& values, glm::dmat3& vectors) {
   }
 }
 
-// Yu and Turk's kernels: per particle its moved centre and the matrix G (world units, symmetric) that
-// maps an offset into the kernel's unit ball, with det G.
+// The cube root of p > 0 by Newton's iteration from a power of two (frexp and ldexp are exact):
+// only correctly rounded operations, so natively and in wasm the same bits (the C libraries' cbrt
+// differ in the last place).
+double cube_root(double p) {
+  int e = 0;
+  (void)std::frexp(p, &e);  // p = m 2^e, m in [0.5, 1)
+  const int k = e >= 0 ? e / 3 : -((-e + 2) / 3);
+  double y = std::ldexp(1.0, k);  // within a factor of 2 of the root
+  for (int it = 0; it < 40; ++it) {
+    const double next = y - (y * y * y - p) / (3.0 * y * y);
+    if (next == y) break;
+    y = next;
+  }
+  return y;
+}
+
+// The weighted moments of a particle's neighbours, offsets d from it, weights w = 1 - (|d| / 2R)^3:
+// sum w, sum w d (3), sum w d d^T (6: xx xy xz yy yz zz). Eight neighbours at a time in vector lanes,
+// the lanes summed in a fixed order at the end (the same sums on any thread count).
+struct NeighbourMoments {
+  float m[10];
+};
+KINEMA_WIDE_CLONES NeighbourMoments neighbour_moments(const float* __restrict x, const float* __restrict y, const float* __restrict z,
+                                                      const std::uint32_t* __restrict ids, std::uint32_t count, float xi, float yi, float zi,
+                                                      float inv_reach) {
+  Lanes acc[10] = {};
+  for (std::uint32_t k0 = 0; k0 < count; k0 += kBlock) {
+    Lanes dx, dy, dz, live;
+    for (int l = 0; l < kBlock; ++l) {
+      const std::uint32_t k = k0 + static_cast<std::uint32_t>(l);
+      const bool in = k < count;
+      const std::uint32_t j = in ? ids[k] : ids[0];
+      dx[l] = x[j] - xi;
+      dy[l] = y[j] - yi;
+      dz[l] = z[j] - zi;
+      live[l] = in ? 1.0F : 0.0F;
+    }
+    const Lanes d2 = dx * dx + dy * dy + dz * dz;
+    Lanes t;
+    for (int l = 0; l < kBlock; ++l) t[l] = __builtin_sqrtf(d2[l]);
+    t *= inv_reach;
+    const Lanes w = live * (1.0F - t * t * t), wx = w * dx, wy = w * dy, wz = w * dz;
+    acc[0] += w;
+    acc[1] += wx;
+    acc[2] += wy;
+    acc[3] += wz;
+    acc[4] += wx * dx;
+    acc[5] += wx * dy;
+    acc[6] += wx * dz;
+    acc[7] += wy * dy;
+    acc[8] += wy * dz;
+    acc[9] += wz * dz;
+  }
+  NeighbourMoments out{};
+  for (int m = 0; m < 10; ++m) {
+    float sum = 0.0F;
+    for (int l = 0; l < kBlock; ++l) sum += acc[m][l];
+    out.m[m] = sum;
+  }
+  return out;
+}
+
+// Yu and Turk's kernels: per particle its moved centre, the symmetric matrix G (world units) that maps
+// an offset into the kernel's unit ball, det G, and the kernel's half extents along x, y and z.
 struct Anisotropy {
   std::vector<float> cx, cy, cz;
   std::vector<glm::mat3> g;
   std::vector<float> det;
+  std::vector<glm::vec3> extent;
+  float max_extent = 0.0F;
 };
 
-Anisotropy yu_turk(std::span<const float> x, std::span<const float> y, std::span<const float> z, float radius, TaskSystem& ts) {
-  constexpr int kMinNeighbours = 25;
-  constexpr float kStretch = 4.0F, kSmoothing = 0.9F, kIsolated = 0.5F;
+// Per particle, from its neighbours within 2R (Yu and Turk's r_i = 2h, h their kernel's support R):
+// weights w = 1 - (d / 2R)^3, the weighted mean and covariance C = F diag(s1 >= s2 >= s3) F^T;
+// s2 and s3 raised to s1 / kr (kr = 4), the kernel G = F diag(1 / a_k) F^T with semi-axes
+// a_k = R s_k / cbrt(s1 s2 s3), so that det G = 1 / R^3 as for the isotropic kernel (the
+// normalisation of Yu and Turk's k_s, here per particle: a flat neighbourhood's kernel widens along
+// the surface as much as it thins across it); under kMinNeighbours neighbours a ball of R / 2 (k_n).
+// The centre moves `smoothing` (lambda) of the way to the weighted mean. Neighbours are found for
+// chunks of particles along the grid's Z-curve, each chunk's lists on their own (memory per chunk).
+bool yu_turk(std::span<const float> x, std::span<const float> y, std::span<const float> z, float radius, float smoothing,
+             TaskSystem& ts, Anisotropy& a) {
+  constexpr std::uint32_t kMinNeighbours = 25;  // N_eps, counting the particle itself
+  constexpr double kStretch = 4.0, kIsolated = 0.5;
+  constexpr std::uint32_t kChunk = 1024;
   const auto n = static_cast<std::uint32_t>(x.size());
+  const float reach = 2.0F * radius, inv_reach = 1.0F / reach;
   sph::HashedGrid grid;
-  sph::NeighbourLists lists;
-  (void)grid.build(sph::PointSet{x.data(), y.data(), z.data(), n}, radius, &ts);  // (coordinates checked already)
-  grid.find_all(lists, &ts);
-  Anisotropy a;
+  if (!grid.build(sph::PointSet{x.data(), y.data(), z.data(), n}, reach, &ts)) return false;  // (coordinates are checked)
+  const auto curve = grid.z_order();
   a.cx.resize(n);
   a.cy.resize(n);
   a.cz.resize(n);
   a.g.resize(n);
   a.det.resize(n);
-  ts.parallel_for(n, 256, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) {
-      const auto u = static_cast<std::uint32_t>(i);
-      const glm::dvec3 xi(x[i], y[i], z[i]);
-      glm::dvec3 mean = xi;
-      double weights = 1.0;
-      const auto around = lists.of(u);
-      for (const std::uint32_t j : around) {
-        const glm::dvec3 xj(x[j], y[j], z[j]);
-        const double s = glm::length(xj - xi) / radius, w = 1.0 - s * s * s;
-        mean += w * xj;
-        weights += w;
+  a.extent.resize(n);
+  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  ts.parallel_for(chunks, 1, [&](std::size_t c0, std::size_t c1) {
+    std::vector<float> qx, qy, qz;
+    std::vector<std::uint32_t> ids;
+    sph::NeighbourLists lists;
+    for (std::size_t c = c0; c < c1; ++c) {
+      const std::size_t begin = c * kChunk, end = std::min<std::size_t>(n, begin + kChunk);
+      ids.clear();
+      qx.clear();
+      qy.clear();
+      qz.clear();
+      for (std::size_t k = begin; k < end; ++k) {
+        const std::uint32_t i = curve.empty() ? static_cast<std::uint32_t>(k) : curve[k];
+        ids.push_back(i);
+        qx.push_back(x[i]);
+        qy.push_back(y[i]);
+        qz.push_back(z[i]);
       }
-      mean /= weights;
-      const glm::dvec3 centre = (1.0 - kSmoothing) * xi + static_cast<double>(kSmoothing) * mean;
-      a.cx[i] = static_cast<float>(centre.x);
-      a.cy[i] = static_cast<float>(centre.y);
-      a.cz[i] = static_cast<float>(centre.z);
-      glm::dvec3 axes(kIsolated * radius);
-      glm::dmat3 frame(1.0);
-      if (around.size() >= kMinNeighbours) {
-        glm::dmat3 cov(0.0);
-        const glm::dvec3 d0 = xi - mean;
-        cov += glm::outerProduct(d0, d0);
-        for (const std::uint32_t j : around) {
-          const glm::dvec3 xj(x[j], y[j], z[j]);
-          const double s = glm::length(xj - xi) / radius, w = 1.0 - s * s * s;
-          const glm::dvec3 d = xj - mean;
-          cov += w * glm::outerProduct(d, d);
+      grid.find(sph::PointSet{qx.data(), qy.data(), qz.data(), static_cast<std::uint32_t>(ids.size())}, lists);
+      for (std::uint32_t q = 0; q < ids.size(); ++q) {
+        const std::uint32_t i = ids[q];
+        const float xi = x[i], yi = y[i], zi = z[i];
+        const auto around = lists.of(q);  // the particle itself among them
+        const NeighbourMoments mo = neighbour_moments(x.data(), y.data(), z.data(), around.data(), static_cast<std::uint32_t>(around.size()),
+                                                      xi, yi, zi, inv_reach);
+        const float sw = mo.m[0], sx = mo.m[1], sy = mo.m[2], sz = mo.m[3], sxx = mo.m[4], sxy = mo.m[5], sxz = mo.m[6], syy = mo.m[7],
+                    syz = mo.m[8], szz = mo.m[9];
+        const glm::dvec3 mean_offset = glm::dvec3(sx, sy, sz) / static_cast<double>(sw);
+        const glm::dvec3 centre = glm::dvec3(xi, yi, zi) + static_cast<double>(smoothing) * mean_offset;
+        a.cx[i] = static_cast<float>(centre.x);
+        a.cy[i] = static_cast<float>(centre.y);
+        a.cz[i] = static_cast<float>(centre.z);
+        glm::dvec3 axes(kIsolated * radius);
+        glm::dmat3 frame(1.0);
+        if (around.size() >= kMinNeighbours) {
+          // C = sum w (d - m)(d - m)^T / sum w = sum w d d^T / sum w - m m^T.
+          const glm::dmat3 second(glm::dvec3(sxx, sxy, sxz), glm::dvec3(sxy, syy, syz), glm::dvec3(sxz, syz, szz));
+          const glm::dmat3 cov = second / static_cast<double>(sw) - glm::outerProduct(mean_offset, mean_offset);
+          glm::dvec3 values;
+          symmetric_eigen(cov, values, frame);
+          if (values[0] > 0.0) {
+            const glm::dvec3 sig(values[0], std::max(values[1], values[0] / kStretch), std::max(values[2], values[0] / kStretch));
+            axes = static_cast<double>(radius) * sig / cube_root(sig.x * sig.y * sig.z);
+          }
         }
-        cov /= weights;
-        glm::dvec3 values;
-        symmetric_eigen(cov, values, frame);
-        for (int k = 0; k < 3; ++k) axes[k] = radius * std::max(std::sqrt(std::max(values[k], 0.0) / std::max(values[0], 1e-300)), 1.0 / kStretch);
+        const glm::dmat3 g = frame * glm::dmat3(glm::dvec3(1.0 / axes.x, 0, 0), glm::dvec3(0, 1.0 / axes.y, 0), glm::dvec3(0, 0, 1.0 / axes.z)) *
+                             glm::transpose(frame);
+        a.g[i] = glm::mat3(g);
+        a.det[i] = static_cast<float>(1.0 / (axes.x * axes.y * axes.z));
+        // The ellipsoid {d : |G d| <= 1} reaches sqrt((G^-2)_kk) along axis k: G^-1 = F diag(a) F^T.
+        const glm::dmat3 inv = frame * glm::dmat3(glm::dvec3(axes.x, 0, 0), glm::dvec3(0, axes.y, 0), glm::dvec3(0, 0, axes.z)) * glm::transpose(frame);
+        a.extent[i] = glm::vec3(glm::length(inv[0]), glm::length(inv[1]), glm::length(inv[2]));
       }
-      // G = F diag(1 / axes) F^T.
-      const glm::dmat3 g = frame * glm::dmat3(glm::dvec3(1.0 / axes.x, 0, 0), glm::dvec3(0, 1.0 / axes.y, 0), glm::dvec3(0, 0, 1.0 / axes.z)) * glm::transpose(frame);
-      a.g[i] = glm::mat3(g);
-      a.det[i] = static_cast<float>(1.0 / (axes.x * axes.y * axes.z));
     }
   });
-  return a;
+  for (const glm::vec3& e : a.extent) a.max_extent = std::max({a.max_extent, e.x, e.y, e.z});
+  return true;
 }
 
 // One particle's anisotropic kernel into a block's colour sums: g and det in lattice units, p the
 // centre (block-local lattice coordinates); the ellipsoid's bounding box, rows in vector lanes.
-KINEMA_WIDE_CLONES KINEMA_SELECTS_VECTORISE void splat_anisotropic(const glm::vec3& p, const glm::mat3& g, float det, float volume,
-                                                                   float* __restrict sw) {
-  // The half extents of {d : |G d| <= 1} along the axes: the rows' lengths of G^-1.
-  const glm::mat3 inv = glm::inverse(g);
-  const glm::vec3 e(glm::length(glm::vec3(inv[0][0], inv[1][0], inv[2][0])), glm::length(glm::vec3(inv[0][1], inv[1][1], inv[2][1])),
-                    glm::length(glm::vec3(inv[0][2], inv[1][2], inv[2][2])));
+KINEMA_WIDE_CLONES KINEMA_SELECTS_VECTORISE void splat_anisotropic(const glm::vec3& p, const glm::mat3& g, float det, const glm::vec3& e,
+                                                                   float volume, float* __restrict sw) {
   const int z0 = std::max(0, ceil_small(p.z - e.z)), z1 = std::min(kBlock - 1, floor_small(p.z + e.z));
   const int y0 = std::max(0, ceil_small(p.y - e.y)), y1 = std::min(kBlock - 1, floor_small(p.y + e.y));
   if (z0 > z1 || y0 > y1 || p.x + e.x < 0.0F || p.x - e.x > static_cast<float>(kBlock - 1)) return;
@@ -276,6 +363,9 @@ Result<SurfaceMesh> particle_surface(std::span<const float> x, std::span<const f
     return fail("particle surface: kernel_radius must be above particle_radius and at most 64 voxels");
   }
   if (desc.field != FieldKind::ZhuBridson2005 && !(desc.iso > 0.0F && desc.iso < 1.0F)) return fail("particle surface: iso must be in (0, 1)");
+  if (!(desc.anisotropic_smoothing >= 0.0F && desc.anisotropic_smoothing <= 1.0F)) {
+    return fail("particle surface: anisotropic_smoothing must be in [0, 1]");
+  }
   if (desc.smoothing_iterations < 0 || desc.smoothing_iterations > 100) return fail("particle surface: smoothing_iterations must be 0 .. 100");
   if (x.size() != y.size() || x.size() != z.size()) return fail("particle surface: x, y and z differ in length");
   const std::size_t n = x.size();
@@ -292,7 +382,23 @@ Result<SurfaceMesh> particle_surface(std::span<const float> x, std::span<const f
     lo = glm::min(lo, p);
     hi = glm::max(hi, p);
   }
-  const int reach = static_cast<int>(std::ceil(radius / voxel));  // nodes a particle reaches, each way
+  TaskSystem inline_tasks(1);
+  TaskSystem& ts = tasks != nullptr ? *tasks : inline_tasks;
+  // Yu and Turk's kernels, and their moved centres in place of the particles (weighted means of
+  // neighbours: inside the particles' bounding box).
+  const bool anisotropic = desc.field == FieldKind::AnisotropicYuTurk2013;
+  Anisotropy aniso;
+  if (anisotropic) {
+    if (!yu_turk(x, y, z, radius, desc.anisotropic_smoothing, ts, aniso)) {
+      return fail("particle surface: the particles spread over more than 2^20 neighbourhoods (2 kernel radii) along an axis");
+    }
+    x = aniso.cx;
+    y = aniso.cy;
+    z = aniso.cz;
+  }
+  // How far a particle's kernel reaches: R, or the longest anisotropic kernel's extent.
+  const float kernel_reach = anisotropic ? std::max(aniso.max_extent, radius) : radius;
+  const int reach = static_cast<int>(std::ceil(kernel_reach / voxel));  // nodes a particle reaches, each way
   // Node (0, 0, 0) at least `reach` + 1 nodes below every particle, so that block coordinates stay >= 0.
   const glm::dvec3 origin = glm::floor(glm::dvec3(lo) / static_cast<double>(voxel)) * static_cast<double>(voxel) -
                             static_cast<double>(voxel) * (reach + kBlock);
@@ -300,20 +406,7 @@ Result<SurfaceMesh> particle_surface(std::span<const float> x, std::span<const f
   if (glm::any(glm::greaterThan(extent, glm::dvec3(static_cast<double>(kBlock) * static_cast<double>(1U << kKeyBits) - 1.0)))) {
     return fail("particle surface: the particles spread over more than 2^21 voxels along an axis");
   }
-  TaskSystem inline_tasks(1);
-  TaskSystem& ts = tasks != nullptr ? *tasks : inline_tasks;
   (void)cube_cases();
-
-  // Yu and Turk's kernels, and their moved centres in place of the particles (weighted means of
-  // neighbours: inside the particles' bounding box).
-  const bool anisotropic = desc.field == FieldKind::AnisotropicYuTurk2013;
-  Anisotropy aniso;
-  if (anisotropic) {
-    aniso = yu_turk(x, y, z, radius, ts);
-    x = aniso.cx;
-    y = aniso.cy;
-    z = aniso.cz;
-  }
 
   // Lattice coordinates (in voxels) and the block each particle sits in; particles sorted by it.
   std::vector<glm::vec3> lat(n);
@@ -361,8 +454,8 @@ Result<SurfaceMesh> particle_surface(std::span<const float> x, std::span<const f
   std::vector<std::uint64_t> reached;
   for (std::size_t h = 0; h < home_key.size(); ++h) {
     const glm::vec3 plo = home_lo[h], phi = home_hi[h];
-    const glm::ivec3 b0 = glm::ivec3(glm::ceil(plo - radius / voxel)) / kBlock;
-    const glm::ivec3 b1 = glm::ivec3(glm::floor(phi + radius / voxel)) / kBlock;
+    const glm::ivec3 b0 = glm::ivec3(glm::ceil(plo - kernel_reach / voxel)) / kBlock;
+    const glm::ivec3 b1 = glm::ivec3(glm::floor(phi + kernel_reach / voxel)) / kBlock;
     for (int bz = b0.z; bz <= b1.z; ++bz) {
       for (int by = b0.y; by <= b1.y; ++by) {
         for (int bx = b0.x; bx <= b1.x; ++bx) reached.push_back(block_key({bx, by, bz}));
@@ -397,12 +490,12 @@ Result<SurfaceMesh> particle_surface(std::span<const float> x, std::span<const f
 
   // Sample the reached blocks.
   std::vector<Block> blocks(jobs.size());
-  const float reach_f = radius / voxel, r2 = reach_f * reach_f, inv_r2 = 1.0F / r2;
+  const float reach_f = radius / voxel, r2 = reach_f * reach_f, inv_r2 = 1.0F / r2, gather_f = kernel_reach / voxel;
   const sph::CubicSpline kernel(radius / voxel);
   const float volume = (2.0F * r / voxel) * (2.0F * r / voxel) * (2.0F * r / voxel);  // in voxels^3
   const bool colour = desc.field != FieldKind::ZhuBridson2005;  // a colour field, and iso - c the value
   const float r_lat = r / voxel, outside = colour ? desc.iso : radius / voxel;
-  ts.parallel_for(jobs.size(), 4, [&](std::size_t begin, std::size_t end) {
+  const auto sample = [&](std::size_t begin, std::size_t end) {
     std::vector<float> sw(kBlockNodes), sx(kBlockNodes), sy(kBlockNodes), sz(kBlockNodes);
     for (std::size_t j = begin; j < end; ++j) {
       if (!std::binary_search(reached.begin(), reached.end(), jobs[j])) continue;
@@ -420,15 +513,15 @@ Result<SurfaceMesh> particle_surface(std::span<const float> x, std::span<const f
             if (it == home_of.end()) continue;
             const std::uint32_t h = it->second;
             // The home block's particles, expanded by R, must reach this block.
-            if (glm::any(glm::lessThan(home_hi[h] + reach_f, glm::vec3(n0))) ||
-                glm::any(glm::greaterThan(home_lo[h] - reach_f, glm::vec3(n0 + (kBlock - 1))))) {
+            if (glm::any(glm::lessThan(home_hi[h] + gather_f, glm::vec3(n0))) ||
+                glm::any(glm::greaterThan(home_lo[h] - gather_f, glm::vec3(n0 + (kBlock - 1))))) {
               continue;
             }
             for (std::uint32_t k = home_start[h]; k < home_start[h + 1]; ++k) {
               const glm::vec3 p = lat[k] - glm::vec3(n0);  // block-local lattice coordinates
               if (anisotropic) {
                 const std::uint32_t i = order[k];
-                splat_anisotropic(p, aniso.g[i] * voxel, aniso.det[i] * voxel * voxel * voxel, volume, sw.data());
+                splat_anisotropic(p, aniso.g[i] * voxel, aniso.det[i] * voxel * voxel * voxel, aniso.extent[i] / voxel, volume, sw.data());
               } else if (colour) {
                 splat_colour(p, reach_f, r2, kernel, volume, sw.data());
               } else {
@@ -459,14 +552,13 @@ Result<SurfaceMesh> particle_surface(std::span<const float> x, std::span<const f
       }
       blk.side = any_in && any_out ? Side::Both : any_in ? Side::Inside : Side::Outside;
     }
-  });
-
+  };
 
   // Mesh every job whose nodes and the layer above them are not all on one side.
   std::vector<detail::BlockMesh> meshes(jobs.size());
   std::vector<std::array<std::int64_t, 8>> above(jobs.size());
   std::vector<std::uint8_t> meshed(jobs.size(), 0);
-  ts.parallel_for(jobs.size(), 4, [&](std::size_t begin, std::size_t end) {
+  const auto mesh_jobs = [&](std::size_t begin, std::size_t end) {
     detail::BlockNodes nodes;
     for (std::size_t j = begin; j < end; ++j) {
       const glm::ivec3 b = key_block(jobs[j]);
@@ -493,7 +585,10 @@ Result<SurfaceMesh> particle_surface(std::span<const float> x, std::span<const f
             const int ox = lx < 0 ? 0 : lx < kBlock ? 1 : 2, ix = lx - (ox - 1) * kBlock;
             const Block* nb = around[static_cast<std::size_t>(ox + 3 * (oy + 3 * oz))];
             float v = outside;
-            if (nb != nullptr && nb->sampled) v = nb->values[static_cast<std::size_t>(ix + kBlock * (iy + kBlock * iz))];
+            if (nb != nullptr && nb->sampled) {
+              KINEMA_ASSERT(!nb->values.empty(), "a block's values were freed before its neighbours were meshed");
+              v = nb->values[static_cast<std::size_t>(ix + kBlock * (iy + kBlock * iz))];
+            }
             nodes.v[static_cast<std::size_t>(detail::BlockNodes::index(lx, ly, lz))] = v;
           }
         }
@@ -501,9 +596,39 @@ Result<SurfaceMesh> particle_surface(std::span<const float> x, std::span<const f
       const glm::dvec3 base = origin + static_cast<double>(voxel) * glm::dvec3(b * kBlock);
       detail::mesh_block(nodes, 0.0F, glm::vec3(base), voxel, meshes[j]);
     }
-  });
+  };
+
+  // In slabs, one layer of blocks (z) at a time, since the keys sort by z first: sample slab s, mesh
+  // slab s - 1 (its cells reach into slab s, its rims into s - 2), free slab s - 2's values. At most
+  // three slabs' values are held, so memory grows with the liquid's cross-section, not its volume.
+  std::vector<std::size_t> slab_start;
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    if (j == 0 || key_block(jobs[j]).z != key_block(jobs[j - 1]).z) slab_start.push_back(j);
+  }
+  slab_start.push_back(jobs.size());
+  const std::size_t slabs = slab_start.size() - 1;
+  std::size_t held = 0, peak = 0;
+  const auto in_slab = [&](std::size_t s, const auto& fn) {
+    ts.parallel_for(slab_start[s + 1] - slab_start[s], 4,
+                    [&](std::size_t begin, std::size_t end) { fn(slab_start[s] + begin, slab_start[s] + end); });
+  };
+  for (std::size_t s = 0; s <= slabs; ++s) {
+    if (s < slabs) {
+      in_slab(s, sample);
+      for (std::size_t j = slab_start[s]; j < slab_start[s + 1]; ++j) held += blocks[j].sampled ? 1 : 0;
+      peak = std::max(peak, held);
+    }
+    if (s >= 1) in_slab(s - 1, mesh_jobs);
+    if (s >= 2) {
+      for (std::size_t j = slab_start[s - 2]; j < slab_start[s - 1]; ++j) {
+        if (blocks[j].sampled) --held;
+        std::vector<float>().swap(blocks[j].values);
+      }
+    }
+  }
   if (stats != nullptr) {
     stats->blocks = static_cast<std::uint32_t>(reached.size());
+    stats->peak_held_blocks = static_cast<std::uint32_t>(peak);
     stats->surface_blocks = static_cast<std::uint32_t>(std::count(meshed.begin(), meshed.end(), std::uint8_t{1}));
   }
   const auto neighbour = [&](std::size_t j, glm::ivec3 d) { return above[j][static_cast<std::size_t>(d.x | (d.y << 1) | (d.z << 2))]; };

@@ -212,7 +212,14 @@ expect(RC 2 ERR "kinema mesh: ${TMP}/nowhere.ply: cannot open the file" ARGS mes
 expect(RC 2 ERR "particle_radius must be positive" ARGS mesh ${TMP}/dam/frame_00000.ply --radius -1 --out ${TMP}/nosurface.obj)
 expect(RC 0 OUT "\"triangles\":[1-9]" ARGS mesh ${TMP}/dam/frame_00000.ply --radius 0.0025 --smooth 5 --out ${TMP}/surface.obj)
 expect(RC 2 ERR "--smooth: expected 0 .. 100 iterations" ARGS mesh ${TMP}/dam/frame_00000.ply --radius 0.0025 --smooth 101 --out ${TMP}/nosurface.obj)
-expect(RC 2 ERR "--field: expected zhu-bridson or colour, found \"smooth\"" ARGS mesh ${TMP}/dam/frame_00000.ply --radius 0.0025 --field smooth --out ${TMP}/nosurface.obj)
+# Yu and Turk's anisotropic kernels keep the column's volume (5%) by default; moving the kernels'
+# centres half way to their neighbours' mean shrinks it (measured 0.82e-3 m^3).
+expect(RC 0 OUT "\"field\":\"anisotropic\",.*\"volume\":0\.(0009[5-9]|0010[0-4])"
+       ARGS mesh ${TMP}/dam/frame_00000.ply --radius 0.0025 --field anisotropic --out ${TMP}/surface.ply)
+expect(RC 0 OUT "\"field\":\"anisotropic\",.*\"volume\":0\.000(7[5-9]|8[0-9])"
+       ARGS mesh ${TMP}/dam/frame_00000.ply --radius 0.0025 --field anisotropic --anisotropic-smoothing 0.5 --out ${TMP}/surface.ply)
+expect(RC 2 ERR "--anisotropic-smoothing: expected 0 .. 1" ARGS mesh ${TMP}/dam/frame_00000.ply --radius 0.0025 --field anisotropic --anisotropic-smoothing 2 --out ${TMP}/nosurface.obj)
+expect(RC 2 ERR "--field: expected zhu-bridson, colour or anisotropic, found \"smooth\"" ARGS mesh ${TMP}/dam/frame_00000.ply --radius 0.0025 --field smooth --out ${TMP}/nosurface.obj)
 expect(RC 2 ERR "--out: .*nosurface.stl: expected a .obj or .ply file name" ARGS mesh ${TMP}/dam/frame_00000.ply --radius 0.0025 --out ${TMP}/nosurface.stl)
 file(WRITE ${TMP}/nan_points.ply "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n0 nan 0\n")
 expect(RC 2 ERR "nan_points.ply: .*vertex 1" ARGS mesh ${TMP}/nan_points.ply --radius 0.0025 --out ${TMP}/nosurface.obj)

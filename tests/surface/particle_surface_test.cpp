@@ -201,9 +201,14 @@ TEST(SurfaceOutput, ReadsASceneSurfaceObjectAndNamesItsBadFields) {
   ASSERT_TRUE(defaults);
   EXPECT_EQ(defaults->format, MeshFormat::Ply);
   EXPECT_EQ(defaults->desc.field, FieldKind::ZhuBridson2005);
+  const auto aniso = surface_output_from_json(R"({"field": "anisotropic", "anisotropicSmoothing": 0.7})", 0.003F);
+  ASSERT_TRUE(aniso) << aniso.error().message;
+  EXPECT_EQ(aniso->desc.field, FieldKind::AnisotropicYuTurk2013);
+  EXPECT_EQ(aniso->desc.anisotropic_smoothing, 0.7F);
   for (const auto& [text, message] : std::vector<std::pair<std::string, std::string>>{
            {R"({"iso": 2})", "surface.iso: expected a number from"},
-           {R"({"field": "smooth"})", "surface.field: expected \"zhu-bridson\" or \"colour\", found \"smooth\""},
+           {R"({"field": "smooth"})", "surface.field: expected \"zhu-bridson\", \"colour\" or \"anisotropic\", found \"smooth\""},
+           {R"({"anisotropicSmoothing": 1.5})", "surface.anisotropicSmoothing: expected a number from"},
            {R"({"format": "stl"})", "surface.format: expected \"ply\" or \"obj\""},
            {R"({"voxel": 1e-6})", "surface.voxel: expected a number from"},
            {R"({"colour": true})", "surface.colour: not a field here"},
@@ -288,54 +293,149 @@ TEST(TaubinSmoothing, SmoothsAParticleBallWithoutShrinkingItOrChangingItsTriangl
 namespace kinema::surface {
 namespace {
 
-// A sheet one particle thick, jittered: isotropic kernels make a bump per particle, Yu and Turk's
-// flatten it along the sheet.
-TEST(AnisotropicKernels, FlattenASheetOfParticlesThatIsotropicKernelsLeaveBumpy) {
-  const float r = 0.005F;
+// The spread (standard deviation) of the heights of the upward-facing vertices over the middle of
+// a patch 0.24 m square, and their mean height.
+std::pair<double, double> top_face(const SurfaceMesh& m) {
+  double sum = 0.0, sum2 = 0.0;
+  int count = 0;
+  for (std::size_t v = 0; v < m.positions.size(); ++v) {
+    const glm::vec3 p = m.positions[v];
+    if (m.normals[v].y < 0.7F || p.x < 0.05F || p.x > 0.18F || p.z < 0.05F || p.z > 0.18F) continue;
+    sum += p.y;
+    sum2 += static_cast<double>(p.y) * p.y;
+    ++count;
+  }
+  const double mean = sum / count;
+  return {mean, std::sqrt(std::max(0.0, sum2 / count - mean * mean))};
+}
+
+// Particles 2r apart on a lattice of nx x ny x nz, each jittered by up to `jitter` r along each axis.
+Cloud jittered_lattice(int nx, int ny, int nz, float r, float jitter, std::uint64_t seed) {
   Cloud c;
-  Pcg32 rng(3);
-  for (int k = 0; k < 8; ++k) {  // PROBE
-    for (int j = 0; j < 24; ++j) {
-      for (int i = 0; i < 24; ++i) {
-        c.add(glm::vec3(2.0F * r * static_cast<float>(i), 2.0F * r * static_cast<float>(k), 2.0F * r * static_cast<float>(j)) +
-              0.3F * r * glm::vec3(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)));
+  Pcg32 rng(seed);
+  for (int k = 0; k < ny; ++k) {
+    for (int j = 0; j < nz; ++j) {
+      for (int i = 0; i < nx; ++i) {
+        c.add(2.0F * r * glm::vec3(static_cast<float>(i), static_cast<float>(k), static_cast<float>(j)) +
+              jitter * r * glm::vec3(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)));
       }
     }
   }
+  return c;
+}
+
+// The particles' description at voxel r / 2 and R = 4r with the given field.
+ParticleSurfaceDesc half_voxel(float r, FieldKind field) {
   ParticleSurfaceDesc d;
   d.particle_radius = r;
   d.voxel = 0.5F * r;
-  d.field = FieldKind::ColourField;
-  const auto iso = particle_surface(c.x, c.y, c.z, d);
-  d.field = FieldKind::AnisotropicYuTurk2013;
+  d.field = field;
+  return d;
+}
+
+// Yu and Turk's claim: a flat face of jittered particles comes out flat where isotropic kernels of
+// the same radius leave a bump per particle. A block 24 x 8 x 24 particles (r = 5 mm, jitter 0.3 r,
+// voxel r / 2, R = 4r): the colour field's top face has a height spread of 0.54 mm.
+TEST(AnisotropicKernels, FlattenTheTopOfAJitteredBlock) {
+  const float r = 0.005F;
+  const Cloud c = jittered_lattice(24, 8, 24, r, 0.3F, 3);
+  const auto iso = particle_surface(c.x, c.y, c.z, half_voxel(r, FieldKind::ColourField));
+  ASSERT_TRUE(iso);
+  ParticleSurfaceDesc d = half_voxel(r, FieldKind::AnisotropicYuTurk2013);
   TaskSystem two(2);
   const auto aniso = particle_surface(c.x, c.y, c.z, d), aniso2 = particle_surface(c.x, c.y, c.z, d, &two);
-  ASSERT_TRUE(iso && aniso && aniso2) << (aniso ? "" : aniso.error().message);
-  EXPECT_EQ(aniso->positions, aniso2->positions);
+  ASSERT_TRUE(aniso && aniso2) << (aniso ? "" : aniso.error().message);
+  EXPECT_EQ(aniso->positions, aniso2->positions);  // any thread count, the same mesh
   EXPECT_EQ(aniso->triangles, aniso2->triangles);
   const auto check = check_closed_and_oriented(*aniso);
   EXPECT_EQ(check.open_edges + check.misoriented_edges + check.overused_edges, 0U);
-  // The top face, away from the sheet's edges: how far its vertices stray from their mean height.
-  const auto top_spread = [&](const SurfaceMesh& m) {
-    double sum = 0.0, sum2 = 0.0;
-    int count = 0;
-    for (std::size_t v = 0; v < m.positions.size(); ++v) {
-      const glm::vec3 p = m.positions[v];
-      if (m.normals[v].y < 0.7F || p.x < 0.05F || p.x > 0.18F || p.z < 0.05F || p.z > 0.18F) continue;
-      sum += p.y;
-      sum2 += static_cast<double>(p.y) * p.y;
-      ++count;
-    }
-    const double mean = sum / count;
-    return std::sqrt(std::max(0.0, sum2 / count - mean * mean));
-  };
-  EXPECT_LT(top_spread(*aniso), 0.5 * top_spread(*iso)) << top_spread(*iso) << " -> " << top_spread(*aniso);
+  EXPECT_EQ(check.euler_characteristic, 2);
+  const double iso_spread = top_face(*iso).second;
+  EXPECT_GT(iso_spread, 0.4e-3);  // the comparison means something: isotropic kernels leave bumps
+  // By default the centres stay: the kernels' shapes alone flatten it (measured 0.33 mm), keeping
+  // the volume.
+  EXPECT_LT(top_face(*aniso).second, 0.7 * iso_spread);
   EXPECT_LT(roughness(*aniso), roughness(*iso));
-  EXPECT_NEAR(aniso->volume() / iso->volume(), 1.0, 0.25);
-  std::string name(to_string(FieldKind::AnisotropicYuTurk2013));
+  EXPECT_NEAR(aniso->volume() / iso->volume(), 1.0, 0.02);
+  // Centres moved half way to their neighbours' mean: under half the spread (0.24 mm), the block
+  // shrunk by its faces' centres moving inwards (0.80 of the colour field's volume).
+  d.anisotropic_smoothing = 0.5F;
+  const auto moved = particle_surface(c.x, c.y, c.z, d);
+  ASSERT_TRUE(moved);
+  EXPECT_LT(top_face(*moved).second, 0.5 * iso_spread);
+  EXPECT_NEAR(moved->volume() / iso->volume(), 0.8, 0.06);
+}
+
+// A sheet one particle thick (jitter 0.2 r): closed, and flatter and thinner than with isotropic
+// kernels (measured: its top at 0.79 r with a spread of 0.044 r, against 0.96 r and 0.086 r).
+TEST(AnisotropicKernels, MakeAThinSheetFlat) {
+  const float r = 0.005F;
+  const Cloud c = jittered_lattice(24, 1, 24, r, 0.2F, 5);
+  const auto iso = particle_surface(c.x, c.y, c.z, half_voxel(r, FieldKind::ColourField));
+  const auto aniso = particle_surface(c.x, c.y, c.z, half_voxel(r, FieldKind::AnisotropicYuTurk2013));
+  ASSERT_TRUE(iso && aniso);
+  const auto check = check_closed_and_oriented(*aniso);
+  EXPECT_EQ(check.open_edges + check.misoriented_edges + check.overused_edges, 0U);
+  EXPECT_EQ(check.euler_characteristic, 2);
+  EXPECT_NEAR(aniso->area() / (2.0 * 0.24 * 0.24), 1.0, 0.08);  // two faces of the sheet
+  const auto [iso_top, iso_spread] = top_face(*iso);
+  const auto [top, spread] = top_face(*aniso);
+  EXPECT_LT(spread, 0.6 * iso_spread);
+  EXPECT_LT(top, iso_top);
+  EXPECT_GT(top, 0.5 * r);
+}
+
+// Lone particles (spray): the colour field at R = 4r never reaches 1/2 around one (its peak is
+// (2r)^3 W(0) = 1/pi), so they vanish; Yu and Turk's R / 2 ball for a particle with under 25
+// neighbours keeps each as a drop of about its own volume.
+TEST(AnisotropicKernels, KeepLoneParticlesAsDrops) {
+  const float r = 0.005F;
+  Cloud c;
+  for (int k = 0; k < 3; ++k) c.add(glm::vec3(0.1F * static_cast<float>(k), 0.02F, -0.03F));
+  const auto iso = particle_surface(c.x, c.y, c.z, half_voxel(r, FieldKind::ColourField));
+  ASSERT_TRUE(iso);
+  EXPECT_TRUE(iso->triangles.empty());
+  const auto aniso = particle_surface(c.x, c.y, c.z, half_voxel(r, FieldKind::AnisotropicYuTurk2013));
+  ASSERT_TRUE(aniso);
+  const auto check = check_closed_and_oriented(*aniso);
+  EXPECT_EQ(check.open_edges + check.misoriented_edges + check.overused_edges, 0U);
+  EXPECT_EQ(check.euler_characteristic, 6);  // three spheres
+  const double ball = 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  EXPECT_NEAR(aniso->volume() / (3.0 * ball), 1.15, 0.1);
+}
+
+// The sweep holds a few layers of blocks at a time: a column four times as long along z holds no
+// more of them at once, though it reaches over three times as many.
+TEST(ParticleSurface, HoldsTheFieldOfAFewLayersOfBlocksAtATime) {
+  const float r = 0.005F;
+  ParticleSurfaceDesc d;
+  d.particle_radius = r;
+  ParticleSurfaceStats short_stats, long_stats;
+  const Cloud short_column = jittered_lattice(16, 16, 16, r, 0.2F, 7), long_column = jittered_lattice(16, 16, 64, r, 0.2F, 7);
+  const auto short_mesh = particle_surface(short_column.x, short_column.y, short_column.z, d, nullptr, &short_stats);
+  const auto long_mesh = particle_surface(long_column.x, long_column.y, long_column.z, d, nullptr, &long_stats);
+  ASSERT_TRUE(short_mesh && long_mesh);
+  EXPECT_EQ(check_closed_and_oriented(*long_mesh).euler_characteristic, 2);
+  EXPECT_GT(long_stats.blocks, 3 * short_stats.blocks) << short_stats.blocks << " " << long_stats.blocks;
+  EXPECT_LE(long_stats.peak_held_blocks, short_stats.peak_held_blocks + short_stats.peak_held_blocks / 10);
+  EXPECT_LT(2 * long_stats.peak_held_blocks, long_stats.blocks);
+  EXPECT_GT(long_stats.peak_held_blocks, 0U);
+}
+
+TEST(AnisotropicKernels, AreNamedAndRefuseABadSmoothing) {
   FieldKind k{};
-  EXPECT_TRUE(field_kind_from_string(name, k));
+  EXPECT_TRUE(field_kind_from_string(to_string(FieldKind::AnisotropicYuTurk2013), k));
   EXPECT_EQ(k, FieldKind::AnisotropicYuTurk2013);
+  EXPECT_EQ(to_string(FieldKind::AnisotropicYuTurk2013), "anisotropic");
+  const Cloud c = jittered_lattice(4, 4, 4, 0.01F, 0.0F, 1);
+  ParticleSurfaceDesc d;
+  d.field = FieldKind::AnisotropicYuTurk2013;
+  for (const float bad : {-0.1F, 1.5F, NAN}) {
+    d.anisotropic_smoothing = bad;
+    const auto m = particle_surface(c.x, c.y, c.z, d);
+    ASSERT_FALSE(m);
+    EXPECT_NE(m.error().message.find("anisotropic_smoothing"), std::string::npos);
+  }
 }
 
 }  // namespace

@@ -142,7 +142,7 @@ class FluidWorld {
     return emscripten::val(emscripten::typed_memory_view(wall_.size(), wall_.data()));
   }
   /// Meshes the fluid's surface as it is now (docs/surface.md): voxel and kernel radius in metres (0:
-  /// the defaults, r and 4r), field "zhu-bridson" or "colour", Taubin smoothing iterations. The triangle count, or -1 with the
+  /// the defaults, r and 4r), field "zhu-bridson", "colour" or "anisotropic", Taubin smoothing iterations. The triangle count, or -1 with the
   /// error in surfaceError(); then surfacePositions(), surfaceNormals() (3 floats a vertex) and
   /// surfaceIndices() (3 a triangle) are views of the mesh until the next call.
   int surface(double voxel, double kernel_radius, const std::string& field, int smoothing) {
@@ -154,7 +154,7 @@ class FluidWorld {
     d.kernel_radius = static_cast<float>(kernel_radius);
     d.smoothing_iterations = smoothing;
     if (!surface::field_kind_from_string(field, d.field)) {
-      surface_error_ = "field: expected zhu-bridson or colour, found \"" + field + "\"";
+      surface_error_ = "field: expected zhu-bridson, colour or anisotropic, found \"" + field + "\"";
       return -1;
     }
     const auto& st = run_->fluid().store();

@@ -8,8 +8,9 @@
 // orbit. The panel switches solver, linear solver, kernel and neighbour structure and edits the
 // fluid's numbers; any change restarts the scene from its edited JSON.
 //
-// Drawn as spheres, as the liquid's surface (a mesh of the particles made by the engine every drawn
-// frame: Zhu and Bridson's field, marching cubes; docs/surface.md), or as a liquid in screen space
+// Drawn as spheres, as the liquid's surface (a mesh of the particles made by the engine every few
+// drawn frames: Zhu and Bridson's field, the colour field or anisotropic kernels, marching cubes;
+// docs/surface.md), or as a liquid in screen space
 // (src/ssfr.ts: sphere impostors, smoothed depth, refraction and Fresnel reflection).
 //
 // URL flags: ?scene=NAME, ?autoplay=0 (the simulation advances only when a test asks it to),
@@ -27,7 +28,7 @@ import icosphereUrl from '../../scenes/meshes/icosphere.ply?url';
 import './style.css';
 import { loadFluidEngine, repeatSteps } from './engine';
 import { FrameHud } from './hud';
-import { ScreenSpaceLiquid, type DepthFilter } from './ssfr';
+import { ScreenSpaceLiquid, type DepthFilter, type Reflection } from './ssfr';
 import { createView3d } from './view3d';
 
 const engine = await loadFluidEngine();
@@ -59,8 +60,11 @@ const state = {
   playing: params.get('autoplay') !== '0',
   colour: 'speed' as 'speed' | 'density' | 'pressure',
   draw: (['surface', 'liquid'].includes(params.get('draw') ?? '') ? params.get('draw') : 'spheres') as 'spheres' | 'surface' | 'liquid',
-  surfaceField: 'zhu-bridson' as 'zhu-bridson' | 'colour',
+  surfaceField: 'zhu-bridson' as 'zhu-bridson' | 'colour' | 'anisotropic',
   surfaceSmoothing: 0,
+  /** Remesh the surface every this many drawn frames while the fluid moves; 0: auto (as often as
+   *  keeps the mesh's cost near 10 ms a frame). */
+  surfaceEvery: 0,
   size: 1,
   walls: false,
   pushRadius: 0.03,
@@ -176,6 +180,15 @@ surfaceMesh.visible = false;
 scene.add(surfaceMesh);
 let surfaceTriangles = 0;
 let surfaceMs = 0;
+// Whether the particles moved (or the surface's settings changed) since the mesh was made, and the
+// frames since then: the mesh costs tens of ms in wasm, so it is remade only every few frames.
+let surfaceStale = true;
+let surfaceAge = Infinity;
+let surfaceEvery = 1;
+const surfaceChanged = () => {
+  surfaceStale = true;
+  surfaceAge = Infinity;
+};
 function uploadSurface(): void {
   const t0 = performance.now();
   const triangles = world.surface(0, 0, state.surfaceField, state.surfaceSmoothing);
@@ -270,7 +283,15 @@ function upload(): void {
   wallPoints.visible = state.walls;
   spheres.visible = state.draw === 'spheres';  // (the liquid draws its own impostors)
   surfaceMesh.visible = state.draw === 'surface';
-  if (state.draw === 'surface') uploadSurface();
+  if (state.draw === 'surface') {
+    surfaceAge++;
+    surfaceEvery = state.surfaceEvery > 0 ? state.surfaceEvery : Math.max(1, Math.round(surfaceMs / 10));
+    if (surfaceStale && surfaceAge >= surfaceEvery) {
+      uploadSurface();
+      surfaceStale = false;
+      surfaceAge = 0;
+    }
+  }
 }
 
 // The colour scale: speed from 0 and pressure from 0 to their largest value now, density around
@@ -345,6 +366,7 @@ function rebuild(): void {
   bindColumns();
   drawWalls();
   stepTimes.length = 0;
+  surfaceChanged();
 }
 
 function showScene(name: string): void {
@@ -364,8 +386,9 @@ function buildPanel(): void {
   gui.add({ restart: rebuild }, 'restart').name('restart');
   const look = gui.addFolder('Drawing');
   look.add(state, 'draw', { spheres: 'spheres', 'surface (marching cubes)': 'surface', 'liquid (screen space)': 'liquid' }).name('draw as');
-  look.add(state, 'surfaceField', { 'Zhu and Bridson 2005': 'zhu-bridson', 'SPH colour field': 'colour' }).name('surface field');
-  look.add(state, 'surfaceSmoothing', 0, 20, 1).name('surface smoothing (Taubin)');
+  look.add(state, 'surfaceField', { 'Zhu and Bridson 2005': 'zhu-bridson', 'SPH colour field': 'colour', 'anisotropic (Yu and Turk 2013)': 'anisotropic' }).name('surface field').onChange(surfaceChanged);
+  look.add(state, 'surfaceSmoothing', 0, 20, 1).name('surface smoothing (Taubin)').onChange(surfaceChanged);
+  look.add(state, 'surfaceEvery', 0, 10, 1).name('remade every n frames (0: auto)');
   look.add(state, 'colour', ['speed', 'density', 'pressure']).name('colour by (spheres)');
   look.add(state, 'size', 0.3, 1.5, 0.05).name('sphere size');
   look.add(state, 'walls').name('boundary particles');
@@ -374,6 +397,7 @@ function buildPanel(): void {
   wet.add(liquid.look, 'iterations', 0, 6, 1).name('filter passes');
   wet.add(liquid.look, 'filterRadius', 1, 8, 0.5).name('filter radius (r)');
   wet.add(liquid.look, 'refraction', 0, 3, 0.05).name('refraction');
+  wet.add(liquid.look, 'reflection', { 'room (environment map)': 'room', 'sky gradient': 'sky' } satisfies Record<string, Reflection>).name('reflection');
   wet.close();
   const mouse = gui.addFolder('Mouse');
   mouse.add(state, 'pushRadius', 0.005, 0.2, 0.005).name('push radius (m)');
@@ -473,6 +497,7 @@ function advance(step: () => string): string {
   applyPush();
   const t0 = performance.now();
   const error = hud.engineCall(step);
+  surfaceStale = true;
   stepTimes.push(performance.now() - t0);
   if (stepTimes.length > 60) stepTimes.shift();
   if (error) {
@@ -504,7 +529,7 @@ function frame(now: number): void {
       `density error ${(s.densityError * 100).toFixed(3)}%; step ${ms.toFixed(1)} ms (${ms > 0 ? (1000 / ms).toFixed(0) : '-'} steps/s, ` +
       `${ms > 0 ? ((s.dt * 1000) / ms).toFixed(2) : '-'}x real time); ` +
       (state.draw === 'surface'
-        ? `surface ${surfaceTriangles} triangles in ${surfaceMs.toFixed(1)} ms`
+        ? `surface ${surfaceTriangles} triangles in ${surfaceMs.toFixed(1)} ms, remade every ${surfaceEvery} frame${surfaceEvery > 1 ? 's' : ''}`
         : state.draw === 'liquid'
           ? `liquid passes (ms): ${Object.entries(liquid.passMs).map(([k, v]) => `${k} ${v.toFixed(1)}`).join(', ')}`
           : `colour ${colourRange.lo.toPrecision(4)} .. ${colourRange.hi.toPrecision(4)}`);
@@ -552,6 +577,8 @@ interface Hooks {
   liquid(): { particles: number; covered: number; uncovered: number[][]; passMs: Record<string, number>; width: number; height: number };
   /** The canvas as last drawn, averaged over cols x rows cells: r, g, b (0 .. 255) per cell, top row first. */
   canvasImage(cols: number, rows: number): number[];
+  /** The screen-space liquid's settings (its filter, refraction, reflection), live. */
+  liquidLook: typeof liquid.look;
 }
 (window as unknown as { __studio: Hooks }).__studio = {
   ready: true,
@@ -564,6 +591,7 @@ interface Hooks {
   restart: rebuild,
   state,
   render() {
+    surfaceAge = Infinity;  // the surface of the particles as they are now
     upload();
     draw();
   },
@@ -610,6 +638,7 @@ interface Hooks {
     }
     return { particles: n, covered, uncovered, passMs: { ...liquid.passMs }, width, height };
   },
+  liquidLook: liquid.look,
   canvasImage(cols, rows) {
     const gl = renderer.getContext();
     const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight, pixels = new Uint8Array(w * h * 4);

@@ -171,8 +171,8 @@ export interface FluidWorld extends EmbindObject {
   column(name: string): Float32Array | null;
   /** The boundary particles as x, y, z triples, until the next load. */
   boundary(): Float32Array;
-  /** Meshes the fluid's surface now (voxel and kernel radius in metres, 0: r and 4r; field 'zhu-bridson'
-   *  or 'colour'; Taubin smoothing iterations 0 .. 100): its triangle count, or -1 with the message in surfaceError(). */
+  /** Meshes the fluid's surface now (voxel and kernel radius in metres, 0: r and 4r; field
+   *  'zhu-bridson', 'colour' or 'anisotropic'; Taubin smoothing iterations 0 .. 100): its triangle count, or -1 with the message in surfaceError(). */
   surface(voxel: number, kernelRadius: number, field: string, smoothing: number): number;
   surfaceError(): string;
   /** The last surface: x, y, z and unit normals per vertex, 3 vertex indices per triangle (counter-

@@ -6,12 +6,16 @@
 // second target; the depth smoothed by a bilateral filter (or the narrow-range filter of Truong and
 // Yuksel 2018, which clamps samples far in depth to a narrow band around the centre instead of
 // weighting them down, so edges keep their silhouette without a step); normals rebuilt from the
-// smoothed depth; and a shading pass: Schlick's Fresnel mixes a reflected sky with the scene behind
+// smoothed depth; and a shading pass: Schlick's Fresnel mixes a reflected environment map (three.js's
+// RoomEnvironment rendered once into a cube map, or a sky gradient) with the scene behind
 // the liquid, refracted by the normal and absorbed by the thickness (Beer-Lambert), plus a specular
 // highlight. The scene itself is drawn first into a target whose depth hides particles behind solids.
 import * as THREE from 'three';
+import { RoomEnvironment } from 'three/examples/jsm/environments/RoomEnvironment.js';
 
 export type DepthFilter = 'bilateral' | 'narrow-range' | 'none';
+/** What the liquid reflects: a lit room (three.js's RoomEnvironment as a cube map) or a sky gradient. */
+export type Reflection = 'room' | 'sky';
 
 export interface LiquidLook {
   filter: DepthFilter;
@@ -23,6 +27,7 @@ export interface LiquidLook {
   absorption: [number, number, number];
   /** How far the normal shifts what is seen through the liquid, in uv per metre of thickness. */
   refraction: number;
+  reflection: Reflection;
 }
 
 /** The passes' times, ms, measured with a finish() after each (only when asked: finish stalls). */
@@ -118,6 +123,8 @@ const shadeFragment = /* glsl */ `
   precision highp float;
   in vec2 vUv;
   uniform sampler2D depth, thickness, sceneColour;
+  uniform samplerCube environment;
+  uniform int useEnvironment;
   uniform vec2 texel;
   uniform float tanHalfFov, aspect, refraction;
   uniform vec3 absorption, waterColour, lightDir;  // lightDir: towards the light, in view space
@@ -153,7 +160,14 @@ const shadeFragment = /* glsl */ `
     float t = texture(thickness, vUv).r;
     // Schlick's Fresnel for water (F0 = 0.02).
     float fresnel = 0.02 + 0.98 * pow(1.0 - max(dot(n, v), 0.0), 5.0);
-    vec3 reflected = sky(viewToWorld * reflect(-v, n));
+    vec3 r = viewToWorld * reflect(-v, n);  // in world space, as the cube map was rendered
+    vec3 reflected = sky(r);
+    if (useEnvironment == 1) {
+      // The room's light panels are bright (tens in linear light): compressed (Reinhard) so that a
+      // grazing reflection of one is a highlight, not a white speck at every ripple.
+      vec3 e = 0.6 * texture(environment, r).rgb;
+      reflected = e / (1.0 + e);
+    }
     // What is behind, refracted, through t of liquid (Beer-Lambert), and the light the liquid itself
     // scatters back in its colour where that light was taken out.
     vec3 transmitted = exp(-absorption * t);
@@ -174,7 +188,7 @@ function floatTarget(w: number, h: number, type: THREE.TextureDataType, depth: b
 }
 
 export class ScreenSpaceLiquid {
-  readonly look: LiquidLook = { filter: 'narrow-range', iterations: 3, filterRadius: 4, absorption: [60, 20, 8], refraction: 0.6 };
+  readonly look: LiquidLook = { filter: 'narrow-range', iterations: 3, filterRadius: 4, absorption: [60, 20, 8], refraction: 0.6, reflection: 'room' };
   passMs: PassTimes = { scene: 0, depth: 0, thickness: 0, smoothing: 0, shading: 0 };
 
   private readonly impostors = new THREE.InstancedBufferGeometry();
@@ -193,6 +207,7 @@ export class ScreenSpaceLiquid {
   private pongTarget: THREE.WebGLRenderTarget;
   private smoothed: THREE.WebGLRenderTarget;
   private readonly floatType: THREE.TextureDataType;
+  private environment: THREE.WebGLCubeRenderTarget | null = null;
 
   constructor(private readonly renderer: THREE.WebGLRenderer) {
     const gl = renderer.getContext();
@@ -247,6 +262,8 @@ export class ScreenSpaceLiquid {
         waterColour: { value: new THREE.Color(0x3a86cc) },
         lightDir: { value: new THREE.Vector3() },
         viewToWorld: { value: new THREE.Matrix3() },
+        environment: { value: null },
+        useEnvironment: { value: 0 },
       },
       depthTest: false,
       depthWrite: false,
@@ -353,10 +370,28 @@ export class ScreenSpaceLiquid {
     c.absorption.value.set(...this.look.absorption);
     c.lightDir.value.set(0.4, 0.8, 0.6).normalize().transformDirection(camera.matrixWorldInverse);
     c.viewToWorld.value.setFromMatrix4(camera.matrixWorld);
+    c.useEnvironment.value = this.look.reflection === 'room' ? 1 : 0;
+    if (this.look.reflection === 'room') c.environment.value = this.environmentMap().texture;
     r.setRenderTarget(null);
     r.setClearColor(clear, alpha);
     r.render(this.quadScene, this.quadCamera);
     lap('shading');
+  }
+
+  /** The environment the liquid reflects: three.js's RoomEnvironment (a lit room with light panels)
+   *  rendered once into a half-float cube map, 128 texels a face. */
+  private environmentMap(): THREE.WebGLCubeRenderTarget {
+    if (this.environment) return this.environment;
+    this.environment = new THREE.WebGLCubeRenderTarget(128, { type: THREE.HalfFloatType });
+    const room = new RoomEnvironment();
+    new THREE.CubeCamera(0.1, 100, this.environment).update(this.renderer, room);
+    room.traverse((o) => {
+      if (o instanceof THREE.Mesh) {
+        o.geometry.dispose();
+        (o.material as THREE.Material).dispose();
+      }
+    });
+    return this.environment;
   }
 
   /** The smoothed depth of the last render (0 where there is no liquid), bottom row first, and its size. */

@@ -164,8 +164,22 @@ test('a fluid world in wasm runs a scene to the same bits as kinema run natively
   }
   assert.equal(off, 0, 'surface values that differ between wasm and native');
   assert.deepEqual(Array.from(indices), Array.from(surface.triangles));
+  // Yu and Turk's anisotropic kernels: kinema mesh natively on the same frame gives the same mesh.
+  execFileSync(native, ['mesh', path.join(dir, 'out/frame_00011.ply'), '--radius', '0.005', '--field', 'anisotropic',
+                        '--out', path.join(dir, 'aniso.ply')], { stdio: 'ignore' });
+  const aniso = readSurfacePly(path.join(dir, 'aniso.ply'));
+  const anisoTriangles = world.surface(0, 0, 'anisotropic', 0);
+  assert.ok(anisoTriangles > 100, `${anisoTriangles} anisotropic triangles`);
+  assert.equal(anisoTriangles, aniso.triangles.length / 3);
+  const ap = world.surfacePositions();
+  let anisoOff = 0;
+  for (let v = 0; v < ap.length / 3; v++) {
+    for (let c = 0; c < 3; c++) if (!Object.is(ap[3 * v + c], aniso.vertices[6 * v + c])) anisoOff++;
+  }
+  assert.equal(anisoOff, 0, 'anisotropic surface positions that differ between wasm and native');
+  assert.deepEqual(Array.from(world.surfaceIndices()), Array.from(aniso.triangles));
   assert.equal(world.surface(0, 0, 'smooth', 0), -1);
-  assert.match(world.surfaceError(), /field: expected zhu-bridson or colour/);
+  assert.match(world.surfaceError(), /field: expected zhu-bridson, colour or anisotropic/);
   world.delete();
   fs.rmSync(dir, { recursive: true, force: true });
 });

@@ -552,6 +552,15 @@ test('the fluid page draws the water as a screen-space liquid that covers every 
   // of 41: the liquid covers a band of the canvas, so the mean is diluted and the worst cell decides.)
   assert.ok(sum / want.length < 0.1, `mean difference ${(sum / want.length).toFixed(2)} of 255 from the golden image`);
   assert.ok(worst < 12, `largest cell difference ${worst} of 255 from the golden image`);
+  // The reflection is the environment map's: the sky gradient instead changes the drawn liquid.
+  const sky = await page.evaluate(() => {
+    window.__studio.liquidLook.reflection = 'sky';
+    window.__studio.liquid();
+    return window.__studio.canvasImage(48, 32);
+  });
+  let changed = 0;
+  for (let i = 0; i < want.length; i++) changed += Math.abs(sky[i] - r.image[i]) >= 1 ? 1 : 0;
+  assert.ok(changed > 10, `${changed} cells changed with the sky's reflection instead of the room's`);
   assert.deepEqual(problems, []);
   await page.close();
 });

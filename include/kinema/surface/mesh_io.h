@@ -23,7 +23,8 @@ Result<MeshFormat> mesh_format_for(const std::string& path);
 Status write_mesh(const std::string& path, const SurfaceMesh& mesh);
 
 /// How a scene asks for a surface mesh per frame: its "surface" object, {"voxel": V, "kernelRadius": R,
-/// "field": "zhu-bridson" | "colour", "iso": C, "smoothing": N, "format": "ply" | "obj"}, every field optional (voxel
+/// "field": "zhu-bridson" | "colour" | "anisotropic", "iso": C, "anisotropicSmoothing": L, "smoothing": N,
+/// "format": "ply" | "obj"}, every field optional (voxel
 /// and kernel radius in metres; the defaults of ParticleSurfaceDesc, and PLY).
 struct SurfaceOutput {
   ParticleSurfaceDesc desc;
