@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "anim/anim_test_util.h"
 #include "kinema/anim/clip.h"
@@ -58,7 +59,9 @@ TEST(Clip, ForwardPlaybackGivesTheSameBitsAsASearch) {
       track.keys.push_back(key);
     }
     track.after = i % 3 == 0 ? Extrapolation::Cycle : Extrapolation::Clamp;
-    raw.channels.push_back(channel("n" + std::to_string(i), "p", track));
+    std::string node = "n";  // (not "n" + std::to_string(i): GCC 12's false -Wrestrict at -O3, its bug 105329)
+    node += std::to_string(i);
+    raw.channels.push_back(channel(node, "p", track));
   }
   const Clip clip = build_clip(raw);
   ClipCursor cursor = clip.make_cursor();
