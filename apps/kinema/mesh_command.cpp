@@ -22,8 +22,7 @@ CLI::App* add_mesh_command(CLI::App& app, MeshOptions& o) {
   cmd->footer(
       "Samples a scalar field of the particles on a lattice near them (Zhu and Bridson 2005 by default, the SPH\n"
       "colour field, or Yu and Turk's 2013 anisotropic kernels) and extracts its surface by marching cubes:\n"
-      "closed, welded, normals from the field's\n"
-      "gradient. Writes SURFACE.obj or SURFACE.ply (binary, with normals) atomically and prints a JSON summary\n"
+      "closed, welded, normals from the field's gradient. Writes SURFACE.obj or SURFACE.ply (binary, with normals) atomically and prints a JSON summary\n"
       "{\"particles\", \"vertices\", \"triangles\", \"area\", \"volume\", \"seconds\", ...}. Bad input gets an\n"
       "error naming the file or option, exit status 2, and nothing written.");
   cmd->add_option("particles", o.particles, "a PLY file of points (x, y, z), such as a frame of `kinema run`")->required();
@@ -31,9 +30,9 @@ CLI::App* add_mesh_command(CLI::App& app, MeshOptions& o) {
   cmd->add_option("--voxel", o.voxel, "the lattice spacing, metres (default: r)");
   cmd->add_option("--kernel-radius", o.kernel_radius, "the field's kernel radius, metres (default: 4r)");
   cmd->add_option("--field", o.field, "zhu-bridson (default), colour or anisotropic");
-  cmd->add_option("--iso", o.iso, "the colour fields' level (colour, anisotropic), 0 (default: keeps the volume) .. 1");
+  cmd->add_option("--iso", o.iso, "the colour fields' level (colour, anisotropic), 0 .. 1 (default 0.5)");
   cmd->add_option("--anisotropic-smoothing", o.anisotropic_smoothing,
-                  "anisotropic: how far each kernel's centre moves to its neighbours' mean, 0 .. 1 (default 0.5)");
+                  "anisotropic: how far each kernel's centre moves to its neighbours' mean, 0 (default: keeps the volume) .. 1");
   cmd->add_option("--smooth", o.smooth, "Taubin smoothing iterations, 0 (default) .. 100");
   cmd->add_option("--threads", o.threads, "threads (default 1; 0: one per hardware thread)");
   cmd->add_option("--out", o.out, "the surface file, .obj or .ply")->required();

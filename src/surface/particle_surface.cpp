@@ -95,6 +95,15 @@ inline Lanes load(const float* p) {
 }
 inline void store(float* p, const Lanes& v) { std::memcpy(p, &v, sizeof v); }
 
+// The cubic spline's shape at q = |d| / support (q >= 0, clamped here to 1): its two pieces, both
+// computed and one picked (sph::CubicSpline::w_r2's, without its branches); times w_coef, the kernel.
+// Always inlined: a 32-byte vector by value must not cross between an AVX2 clone and baseline code.
+[[gnu::always_inline]] inline Lanes cubic_spline_shape(Lanes q) {
+  q = q < 1.0F ? q : 1.0F;
+  const Lanes d = 1.0F - q, near = 6.0F * q * q * q - 6.0F * q * q + 1.0F, far = 2.0F * d * d * d;
+  return q <= 0.5F ? near : far;
+}
+
 KINEMA_WIDE_CLONES KINEMA_SELECTS_VECTORISE void splat_zhu_bridson(const glm::vec3& p, float reach, float r2, float inv_r2,
                                                                    float* __restrict sw, float* __restrict sx,
                                                                    float* __restrict sy, float* __restrict sz) {
@@ -132,10 +141,7 @@ KINEMA_WIDE_CLONES KINEMA_SELECTS_VECTORISE void splat_colour(const glm::vec3& p
       Lanes q;
       for (int x = 0; x < kBlock; ++x) q[x] = __builtin_sqrtf(q0[x]);  // (no vector square root in GCC's extensions)
       q *= inv_h;
-      q = q < 1.0F ? q : 1.0F;
-      // The cubic spline's two pieces, both computed and one picked (kernel.w_r2's, without its branches).
-      const Lanes d = 1.0F - q, near = 6.0F * q * q * q - 6.0F * q * q + 1.0F, far = 2.0F * d * d * d;
-      store(w_row, load(w_row) + coef * (q <= 0.5F ? near : far));
+      store(w_row, load(w_row) + coef * cubic_spline_shape(q));
     }
   }
 }
@@ -237,6 +243,7 @@ struct Anisotropy {
   std::vector<float> cx, cy, cz;
   std::vector<glm::mat3> g;
   std::vector<float> det;
+  std::vector<float> coef;  // V det(G) w_coef in lattice units: each splat's factor (particle_surface fills it)
   std::vector<glm::vec3> extent;
   float max_extent = 0.0F;
 };
@@ -324,14 +331,14 @@ bool yu_turk(std::span<const float> x, std::span<const float> y, std::span<const
   return true;
 }
 
-// One particle's anisotropic kernel into a block's colour sums: g and det in lattice units, p the
-// centre (block-local lattice coordinates); the ellipsoid's bounding box, rows in vector lanes.
-KINEMA_WIDE_CLONES KINEMA_SELECTS_VECTORISE void splat_anisotropic(const glm::vec3& p, const glm::mat3& g, float det, const glm::vec3& e,
-                                                                   float volume, float* __restrict sw) {
+// One particle's anisotropic kernel into a block's colour sums: g and the half extents e in lattice
+// units, p the centre (block-local lattice coordinates), coef its V det(G) w_coef; the ellipsoid's
+// bounding box, rows in vector lanes.
+KINEMA_WIDE_CLONES KINEMA_SELECTS_VECTORISE void splat_anisotropic(const glm::vec3& p, const glm::mat3& g, float coef, const glm::vec3& e,
+                                                                   float* __restrict sw) {
   const int z0 = std::max(0, ceil_small(p.z - e.z)), z1 = std::min(kBlock - 1, floor_small(p.z + e.z));
   const int y0 = std::max(0, ceil_small(p.y - e.y)), y1 = std::min(kBlock - 1, floor_small(p.y + e.y));
   if (z0 > z1 || y0 > y1 || p.x + e.x < 0.0F || p.x - e.x > static_cast<float>(kBlock - 1)) return;
-  const float coef = volume * det * static_cast<float>(8.0 / 3.14159265358979323846);  // the cubic spline of support 1
   const Lanes dx = kLaneX - p.x;
   const Lanes ax = g[0][0] * dx, ay = g[0][1] * dx, az = g[0][2] * dx;  // G's first column times dx
   for (int z = z0; z <= z1; ++z) {
@@ -342,10 +349,8 @@ KINEMA_WIDE_CLONES KINEMA_SELECTS_VECTORISE void splat_anisotropic(const glm::ve
       const Lanes gx = ax + bx, gy = ay + by, gz = az + bz, q2 = gx * gx + gy * gy + gz * gz;
       Lanes q;
       for (int k = 0; k < kBlock; ++k) q[k] = __builtin_sqrtf(q2[k]);
-      q = q < 1.0F ? q : 1.0F;
-      const Lanes d = 1.0F - q, near = 6.0F * q * q * q - 6.0F * q * q + 1.0F, far = 2.0F * d * d * d;
       float* const w_row = sw + kBlock * (y + kBlock * z);
-      store(w_row, load(w_row) + coef * (q <= 0.5F ? near : far));
+      store(w_row, load(w_row) + coef * cubic_spline_shape(q));
     }
   }
 }
@@ -494,6 +499,15 @@ Result<SurfaceMesh> particle_surface(std::span<const float> x, std::span<const f
   const sph::CubicSpline kernel(radius / voxel);
   const float volume = (2.0F * r / voxel) * (2.0F * r / voxel) * (2.0F * r / voxel);  // in voxels^3
   const bool colour = desc.field != FieldKind::ZhuBridson2005;  // a colour field, and iso - c the value
+  if (anisotropic) {  // the kernels in lattice units, once, each with its factor (w_coef of support 1)
+    const float unit_coef = sph::CubicSpline(1.0F).w_coef;
+    aniso.coef.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      aniso.g[i] *= voxel;
+      aniso.coef[i] = volume * (aniso.det[i] * voxel * voxel * voxel) * unit_coef;
+      aniso.extent[i] /= voxel;
+    }
+  }
   const float r_lat = r / voxel, outside = colour ? desc.iso : radius / voxel;
   const auto sample = [&](std::size_t begin, std::size_t end) {
     std::vector<float> sw(kBlockNodes), sx(kBlockNodes), sy(kBlockNodes), sz(kBlockNodes);
@@ -521,7 +535,7 @@ Result<SurfaceMesh> particle_surface(std::span<const float> x, std::span<const f
               const glm::vec3 p = lat[k] - glm::vec3(n0);  // block-local lattice coordinates
               if (anisotropic) {
                 const std::uint32_t i = order[k];
-                splat_anisotropic(p, aniso.g[i] * voxel, aniso.det[i] * voxel * voxel * voxel, aniso.extent[i] / voxel, volume, sw.data());
+                splat_anisotropic(p, aniso.g[i], aniso.coef[i], aniso.extent[i], sw.data());
               } else if (colour) {
                 splat_colour(p, reach_f, r2, kernel, volume, sw.data());
               } else {
