@@ -3,6 +3,7 @@
 add_subdirectory(core)
 add_subdirectory(curve)
 add_subdirectory(anim)
+add_subdirectory(skeleton)
 add_subdirectory(particles)
 add_subdirectory(sph)
 add_subdirectory(surface)

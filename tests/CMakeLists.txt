@@ -92,3 +92,8 @@ target_compile_definitions(kinema_sph_tests PRIVATE KINEMA_SOURCE_DIR="${PROJECT
 kinema_add_test_suite(kinema_surface_tests
   SOURCES surface/marching_cubes_test.cpp surface/particle_surface_test.cpp
   DEPENDS kinema::surface)
+
+kinema_add_test_suite(kinema_skeleton_tests
+  SOURCES skeleton/skeleton_test.cpp skeleton/skin_test.cpp
+  DEPENDS kinema::skeleton)
+target_compile_definitions(kinema_skeleton_tests PRIVATE KINEMA_SHARED_DATA_DIR="${KINEMA_SHARED_DATA_DIR}")

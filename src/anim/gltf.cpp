@@ -38,6 +38,7 @@ int type_components(int type) {
     case TINYGLTF_TYPE_VEC2: return 2;
     case TINYGLTF_TYPE_VEC3: return 3;
     case TINYGLTF_TYPE_VEC4: return 4;
+    case TINYGLTF_TYPE_MAT4: return 16;
     default: return 0;
   }
 }
@@ -48,30 +49,44 @@ const char* type_name(int type) {
     case TINYGLTF_TYPE_VEC2: return "VEC2";
     case TINYGLTF_TYPE_VEC3: return "VEC3";
     case TINYGLTF_TYPE_VEC4: return "VEC4";
-    default: return "a matrix type";
+    case TINYGLTF_TYPE_MAT4: return "MAT4";
+    default: return "another matrix type";
   }
 }
 
-// Reads an accessor as doubles, checking every index and byte range against the file; normalised
-// integers are decoded as glTF 2.0 section 3.11 says (signed: max(c / (2^(n-1) - 1), -1)).
-Result<std::vector<double>> read_accessor(const Model& m, int index, int want_type, bool allow_normalized) {
+// Where an accessor's elements lie: checked against the file's buffer views and buffers, so that
+// every element base + i * stride .. + element is inside its buffer.
+struct AccessorBytes {
+  const unsigned char* base = nullptr;  // nullptr: no buffer view (glTF: all zeros)
+  std::size_t stride = 0;
+  std::size_t count = 0;
+  int components = 0;
+  int component_size = 0;
+  int component_type = 0;
+  bool normalized = false;
+};
+
+// `components_ok` says what is wrong with the accessor's component type ("" when nothing is); it is
+// asked before the bytes are checked, so that a wrong type is named as such.
+template <class ComponentsOk>
+Result<AccessorBytes> accessor_bytes(const Model& m, int index, int want_type, const ComponentsOk& components_ok) {
   const std::string where = "accessor " + std::to_string(index);
   if (index < 0 || index >= static_cast<int>(m.accessors.size())) {
     return fail(where + ": no such accessor (the file has " + std::to_string(m.accessors.size()) + ")");
   }
   const tinygltf::Accessor& a = m.accessors[static_cast<std::size_t>(index)];
   if (a.type != want_type) return fail(where + ": expected type " + type_name(want_type) + ", found " + type_name(a.type));
-  if (a.sparse.isSparse) return fail(where + ": sparse accessors are not supported in animation samplers");
-  const int comps = type_components(a.type);
-  const int csize = component_size(a.componentType);
-  const bool is_float = a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
-  if (!is_float && !(allow_normalized && a.normalized && csize > 0 && a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)) {
-    return fail(where + ": expected float components" + (allow_normalized ? " or normalized integers" : "") +
-                ", found component type " + std::to_string(a.componentType));
-  }
+  if (a.sparse.isSparse) return fail(where + ": sparse accessors are not supported here");
+  AccessorBytes out;
+  out.components = type_components(a.type);
+  out.component_size = component_size(a.componentType);
+  out.component_type = a.componentType;
+  out.normalized = a.normalized;
+  out.count = a.count;
+  if (out.component_size == 0) return fail(where + ": component type " + std::to_string(a.componentType) + " is not a glTF type");
+  if (const std::string why = components_ok(a.componentType, a.normalized); !why.empty()) return fail(where + ": " + why);
   if (a.count > 100'000'000) return fail(where + ": count " + std::to_string(a.count) + " is absurd");
-  std::vector<double> out(a.count * static_cast<std::size_t>(comps), 0.0);
-  if (a.bufferView < 0) return out;  // glTF: no buffer view means zeros
+  if (a.bufferView < 0) return out;
   if (a.bufferView >= static_cast<int>(m.bufferViews.size())) {
     return fail(where + ": bufferView " + std::to_string(a.bufferView) + " does not exist");
   }
@@ -86,22 +101,41 @@ Result<std::vector<double>> read_accessor(const Model& m, int index, int want_ty
                 " bytes at " + std::to_string(view.byteOffset) + ") runs past the end of buffer " + std::to_string(view.buffer) +
                 " (" + std::to_string(data.size()) + " bytes; is a .bin file missing or short?)");
   }
-  const std::size_t element = static_cast<std::size_t>(comps * csize);
-  const std::size_t stride = view.byteStride > 0 ? view.byteStride : element;
-  if (stride < element) return fail(where + ": byteStride " + std::to_string(stride) + " is smaller than an element");
+  const std::size_t element = static_cast<std::size_t>(out.components * out.component_size);
+  out.stride = view.byteStride > 0 ? view.byteStride : element;
+  if (out.stride < element) return fail(where + ": byteStride " + std::to_string(out.stride) + " is smaller than an element");
   if (a.count > 0) {
-    const std::size_t need = a.byteOffset + stride * (a.count - 1) + element;
+    const std::size_t need = a.byteOffset + out.stride * (a.count - 1) + element;
     if (a.byteOffset > view.byteLength || need > view.byteLength) {
       return fail(where + ": needs " + std::to_string(need) + " bytes of bufferView " + std::to_string(a.bufferView) +
                   ", which has " + std::to_string(view.byteLength));
     }
   }
-  const unsigned char* base = data.data() + view.byteOffset + a.byteOffset;
+  out.base = data.data() + view.byteOffset + a.byteOffset;
+  return out;
+}
+
+// Reads an accessor as doubles; normalised integers are decoded as glTF 2.0 section 3.11 says
+// (signed: max(c / (2^(n-1) - 1), -1)).
+Result<std::vector<double>> read_accessor(const Model& m, int index, int want_type, bool allow_normalized) {
+  const std::string where = "accessor " + std::to_string(index);
+  auto bytes = accessor_bytes(m, index, want_type, [&](int type, bool normalized) {
+    const bool is_float = type == TINYGLTF_COMPONENT_TYPE_FLOAT;
+    if (is_float || (allow_normalized && normalized && type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)) return std::string();
+    return std::string("expected float components") + (allow_normalized ? " or normalized integers" : "") + ", found component type " +
+           std::to_string(type);
+  });
+  if (!bytes) return tl::unexpected(bytes.error());
+  const AccessorBytes& a = *bytes;
+  const int comps = a.components;
+  const int csize = a.component_size;
+  std::vector<double> out(a.count * static_cast<std::size_t>(comps), 0.0);
+  if (a.base == nullptr) return out;  // glTF: no buffer view means zeros
   for (std::size_t i = 0; i < a.count; ++i) {
     for (int c = 0; c < comps; ++c) {
-      const unsigned char* p = base + i * stride + static_cast<std::size_t>(c * csize);
+      const unsigned char* p = a.base + i * a.stride + static_cast<std::size_t>(c * csize);
       double v = 0.0;
-      switch (a.componentType) {
+      switch (a.component_type) {
         case TINYGLTF_COMPONENT_TYPE_FLOAT: {
           float f;
           std::memcpy(&f, p, 4);
@@ -133,6 +167,41 @@ Result<std::vector<double>> read_accessor(const Model& m, int index, int want_ty
   return out;
 }
 
+// Reads an accessor of unsigned integers (joint indices, vertex indices): unsigned byte or short,
+// and unsigned int where allow_int.
+Result<std::vector<std::uint32_t>> read_unsigned_accessor(const Model& m, int index, int want_type, bool allow_int) {
+  const std::string where = "accessor " + std::to_string(index);
+  auto bytes = accessor_bytes(m, index, want_type, [&](int t, bool normalized) {
+    if (!normalized && (t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ||
+                        (allow_int && t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))) {
+      return std::string();
+    }
+    return "expected unsigned byte" + std::string(allow_int ? ", unsigned short or unsigned int" : " or unsigned short") +
+           " components (not normalized), found component type " + std::to_string(t) + (normalized ? " normalized" : "");
+  });
+  if (!bytes) return tl::unexpected(bytes.error());
+  const AccessorBytes& a = *bytes;
+  std::vector<std::uint32_t> out(a.count * static_cast<std::size_t>(a.components), 0);
+  if (a.base == nullptr) return out;
+  for (std::size_t i = 0; i < a.count; ++i) {
+    for (int c = 0; c < a.components; ++c) {
+      const unsigned char* p = a.base + i * a.stride + static_cast<std::size_t>(c * a.component_size);
+      std::uint32_t v = 0;
+      if (a.component_size == 1) {
+        v = *p;
+      } else if (a.component_size == 2) {
+        std::uint16_t s;
+        std::memcpy(&s, p, 2);
+        v = s;
+      } else {
+        std::memcpy(&v, p, 4);
+      }
+      out[i * static_cast<std::size_t>(a.components) + static_cast<std::size_t>(c)] = v;
+    }
+  }
+  return out;
+}
+
 int morph_target_count(const Model& m, const tinygltf::Node& node) {
   if (!node.weights.empty()) return static_cast<int>(node.weights.size());
   if (node.mesh >= 0 && node.mesh < static_cast<int>(m.meshes.size())) {
@@ -141,6 +210,114 @@ int morph_target_count(const Model& m, const tinygltf::Node& node) {
     if (!mesh.primitives.empty()) return static_cast<int>(mesh.primitives[0].targets.size());
   }
   return 0;
+}
+
+// Skins and the mesh primitives of skinned nodes, as the file has them: what they mean (joint
+// indices within the skin, weights that sum to 1, invertible bind matrices) is checked by the
+// skeleton module, which knows what it needs; here only the accessors' shapes and bytes.
+Status convert_skins(const Model& m, GltfAnimations& out) {
+  const int nodes = static_cast<int>(m.nodes.size());
+  for (std::size_t s = 0; s < m.skins.size(); ++s) {
+    const tinygltf::Skin& src = m.skins[s];
+    const std::string at = "skins[" + std::to_string(s) + "]";
+    GltfSkin skin;
+    skin.name = src.name;
+    skin.skeleton = src.skeleton;
+    if (src.skeleton < -1 || src.skeleton >= nodes) return fail(at + ".skeleton: node " + std::to_string(src.skeleton) + " does not exist");
+    if (src.joints.empty()) return fail(at + ".joints: a skin needs at least one joint");
+    for (std::size_t j = 0; j < src.joints.size(); ++j) {
+      if (src.joints[j] < 0 || src.joints[j] >= nodes) {
+        return fail(at + ".joints[" + std::to_string(j) + "]: node " + std::to_string(src.joints[j]) + " does not exist");
+      }
+    }
+    skin.joints = src.joints;
+    skin.inverse_bind_accessor = src.inverseBindMatrices;
+    skin.inverse_bind.assign(src.joints.size(), Mat4(1.0));
+    if (src.inverseBindMatrices >= 0) {
+      auto ibm = read_accessor(m, src.inverseBindMatrices, TINYGLTF_TYPE_MAT4, false);
+      if (!ibm) return tl::unexpected(ibm.error().within(at + ".inverseBindMatrices"));
+      if (ibm->size() != 16 * src.joints.size()) {
+        return fail(at + ".inverseBindMatrices: accessor " + std::to_string(src.inverseBindMatrices) + " has " +
+                    std::to_string(ibm->size() / 16) + " matrices for " + std::to_string(src.joints.size()) + " joints");
+      }
+      for (std::size_t j = 0; j < src.joints.size(); ++j) {
+        for (int c = 0; c < 4; ++c)
+          for (int r = 0; r < 4; ++r) skin.inverse_bind[j][c][r] = (*ibm)[16 * j + static_cast<std::size_t>(4 * c + r)];
+      }
+    }
+    out.skins.push_back(std::move(skin));
+  }
+  for (std::size_t n = 0; n < m.nodes.size(); ++n) {
+    const tinygltf::Node& node = m.nodes[n];
+    if (node.skin < 0 || node.mesh < 0) continue;
+    const std::string nat = "nodes[" + std::to_string(n) + "]";
+    if (node.skin >= static_cast<int>(m.skins.size())) return fail(nat + ".skin: skin " + std::to_string(node.skin) + " does not exist");
+    if (node.mesh >= static_cast<int>(m.meshes.size())) return fail(nat + ".mesh: mesh " + std::to_string(node.mesh) + " does not exist");
+    const tinygltf::Mesh& mesh = m.meshes[static_cast<std::size_t>(node.mesh)];
+    for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
+      const tinygltf::Primitive& prim = mesh.primitives[p];
+      const std::string at = "meshes[" + std::to_string(node.mesh) + "].primitives[" + std::to_string(p) + "]";
+      GltfSkinnedPrimitive out_prim;
+      out_prim.node = static_cast<int>(n);
+      out_prim.mesh = node.mesh;
+      out_prim.primitive = static_cast<int>(p);
+      out_prim.skin = node.skin;
+      out_prim.name = mesh.name;
+      out_prim.mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
+      const auto attribute = [&](const std::string& name) {
+        auto it = prim.attributes.find(name);
+        return it == prim.attributes.end() ? -1 : it->second;
+      };
+      const int position = attribute("POSITION");
+      if (position < 0) return fail(at + ".attributes: a skinned primitive needs POSITION");
+      auto positions = read_accessor(m, position, TINYGLTF_TYPE_VEC3, false);
+      if (!positions) return tl::unexpected(positions.error().within(at + ".attributes.POSITION"));
+      out_prim.positions.assign(positions->begin(), positions->end());
+      const std::size_t vertices = positions->size() / 3;
+      if (const int normal = attribute("NORMAL"); normal >= 0) {
+        auto normals = read_accessor(m, normal, TINYGLTF_TYPE_VEC3, false);
+        if (!normals) return tl::unexpected(normals.error().within(at + ".attributes.NORMAL"));
+        if (normals->size() != 3 * vertices) {
+          return fail(at + ".attributes.NORMAL: accessor " + std::to_string(normal) + " has " + std::to_string(normals->size() / 3) +
+                      " elements for " + std::to_string(vertices) + " vertices");
+        }
+        out_prim.normals.assign(normals->begin(), normals->end());
+      }
+      for (int set = 0;; ++set) {
+        const std::string jn = "JOINTS_" + std::to_string(set), wn = "WEIGHTS_" + std::to_string(set);
+        const int ja = attribute(jn), wa = attribute(wn);
+        if (ja < 0 && wa < 0) break;
+        if (ja < 0 || wa < 0) return fail(at + ".attributes: " + (ja < 0 ? wn + " without " + jn : jn + " without " + wn));
+        auto joints = read_unsigned_accessor(m, ja, TINYGLTF_TYPE_VEC4, false);
+        if (!joints) return tl::unexpected(joints.error().within(at + ".attributes." + jn));
+        auto weights = read_accessor(m, wa, TINYGLTF_TYPE_VEC4, true);
+        if (!weights) return tl::unexpected(weights.error().within(at + ".attributes." + wn));
+        if (joints->size() != 4 * vertices || weights->size() != 4 * vertices) {
+          const bool j_bad = joints->size() != 4 * vertices;
+          return fail(at + ".attributes." + (j_bad ? jn : wn) + ": accessor " + std::to_string(j_bad ? ja : wa) + " has " +
+                      std::to_string((j_bad ? joints->size() : weights->size()) / 4) + " elements for " +
+                      std::to_string(vertices) + " vertices");
+        }
+        out_prim.joint_sets.push_back(std::move(*joints));
+        out_prim.weight_sets.push_back(std::vector<float>(weights->begin(), weights->end()));
+        out_prim.joints_accessors.push_back(ja);
+        out_prim.weights_accessors.push_back(wa);
+      }
+      if (prim.indices >= 0) {
+        auto indices = read_unsigned_accessor(m, prim.indices, TINYGLTF_TYPE_SCALAR, true);
+        if (!indices) return tl::unexpected(indices.error().within(at + ".indices"));
+        for (std::size_t i = 0; i < indices->size(); ++i) {
+          if ((*indices)[i] >= vertices) {
+            return fail(at + ".indices: accessor " + std::to_string(prim.indices) + " element " + std::to_string(i) + " is vertex " +
+                        std::to_string((*indices)[i]) + " of " + std::to_string(vertices));
+          }
+        }
+        out_prim.indices = std::move(*indices);
+      }
+      out.skinned_primitives.push_back(std::move(out_prim));
+    }
+  }
+  return {};
 }
 
 Result<GltfAnimations> convert(const Model& m) {
@@ -269,6 +446,7 @@ Result<GltfAnimations> convert(const Model& m) {
     }
     out.clips.push_back(std::move(clip));
   }
+  if (auto skins = convert_skins(m, out); !skins) return tl::unexpected(skins.error());
   return out;
 }
 

@@ -30,10 +30,41 @@ struct GltfNode {
   std::vector<double> weights;        ///< Morph-target weights (the node's, else its mesh's, else 0).
 };
 
-/// What Kinema takes from a glTF file: the nodes and one clip per animation.
+/// A skin of a glTF file as the file has it (kinema::skeleton validates and builds it).
+struct GltfSkin {
+  std::string name;
+  std::vector<int> joints;         ///< The joints' node indices, in the skin's order.
+  int skeleton = -1;               ///< The node the file names as the skeleton's root, -1 for none.
+  std::vector<Mat4> inverse_bind;  ///< Per joint: model space to the joint's bind space (identity when absent).
+  int inverse_bind_accessor = -1;  ///< The accessor they came from (for error messages), -1 for none.
+};
+
+/// A mesh primitive drawn by a skinned node: bind-pose vertices and their joint influences.
+struct GltfSkinnedPrimitive {
+  int node = 0;       ///< The node that has both the mesh and the skin.
+  int mesh = 0;
+  int primitive = 0;  ///< Within the mesh.
+  int skin = 0;
+  int mode = 4;       ///< glTF primitive mode (4: triangles).
+  std::string name;   ///< The mesh's name.
+  std::vector<float> positions;  ///< x, y, z per vertex, metres, in the skin's bind space.
+  std::vector<float> normals;    ///< x, y, z per vertex; empty when the primitive has none.
+  std::vector<std::uint32_t> indices;  ///< Vertex indices (checked against the vertex count); empty: none.
+  /// JOINTS_n and WEIGHTS_n for n = 0, 1, ...: four per vertex each; joints index the skin's joints,
+  /// weights decoded from float or normalised integers (not yet checked or normalised).
+  std::vector<std::vector<std::uint32_t>> joint_sets;
+  std::vector<std::vector<float>> weight_sets;
+  std::vector<int> joints_accessors;   ///< The accessor of each set (for error messages).
+  std::vector<int> weights_accessors;
+};
+
+/// What Kinema takes from a glTF file: the nodes, one clip per animation, the skins and the skinned
+/// mesh primitives.
 struct GltfAnimations {
   std::vector<GltfNode> nodes;
   std::vector<RawClip> clips;
+  std::vector<GltfSkin> skins;
+  std::vector<GltfSkinnedPrimitive> skinned_primitives;
   std::vector<std::string> warnings;  ///< What was skipped (a channel without a node, say).
 };
 
