@@ -9,9 +9,10 @@
 #include "curve_command.h"
 #include "mesh_command.h"
 #include "run_command.h"
+#include "skeleton_command.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"kinema: key-frame animation, curves and splines, particles, fluids and their surfaces.\n"
+  CLI::App app{"kinema: key-frame animation, curves and splines, skeletons and skinning, particles, fluids and their surfaces.\n"
                "Run `kinema COMMAND --help` for the options of a command."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "kinema 0.1.0");
@@ -26,6 +27,8 @@ int main(int argc, char** argv) {
   CLI::App* run = kinema::cli::add_run_command(app, run_options);
   kinema::cli::MeshOptions mesh_options;
   CLI::App* mesh = kinema::cli::add_mesh_command(app, mesh_options);
+  kinema::cli::PoseOptions pose_options;
+  CLI::App* pose = kinema::cli::add_pose_command(app, pose_options);
 
   try {
     app.parse(argc, argv);
@@ -47,5 +50,6 @@ int main(int argc, char** argv) {
   if (convert->parsed()) return kinema::cli::run_convert_command(convert_options);
   if (run->parsed()) return kinema::cli::run_run_command(run_options);
   if (mesh->parsed()) return kinema::cli::run_mesh_command(mesh_options);
+  if (pose->parsed()) return kinema::cli::run_pose_command(pose_options);
   return 2;
 }

@@ -111,6 +111,51 @@ expect(RC 2 ERR "has 9 animations; choose one with --clip" ARGS convert ${SHARED
 expect(RC 0 ARGS convert ${SHARED}/gltf/InterpolationTest/InterpolationTest.gltf ${TMP}/cubic.json --clip "CubicSpline Rotation")
 expect(RC 2 ERR "--clip: .*has no animation named \"Walk\"" ARGS sample ${SHARED}/gltf/InterpolationTest/InterpolationTest.gltf --at 0 --clip Walk)
 
+# --- skeletons and skinning: kinema pose -------------------------------------------------------
+# three.js r187's world joint and skinned vertex positions (reference_skinning.json), end to end:
+# kinema pose at the reference's times and vertex stride must agree within 1e-5 of the model's size.
+# SimpleSkin's keys are not unit quaternions (0.707, 0.707): three.js does not normalise them and
+# Kinema does, 1.6e-4 of the model apart between keys (tests/skeleton/skin_test.cpp), so 2e-4 there.
+foreach(entry "RiggedSimple;1e-5" "CesiumMan;1e-5" "SimpleSkin;2e-4")
+  list(GET entry 0 model)
+  list(GET entry 1 tolerance)
+  set(ref "${SHARED}/gltf/${model}/reference_skinning.json")
+  file(READ "${ref}" ref_text)
+  string(JSON count LENGTH "${ref_text}" times)
+  math(EXPR last "${count} - 1")
+  set(times "")
+  foreach(i RANGE ${last})
+    string(JSON t GET "${ref_text}" times ${i})
+    list(APPEND times "${t}")
+  endforeach()
+  list(JOIN times "," at)
+  string(JSON v1 GET "${ref_text}" meshes 0 vertices 1)
+  execute_process(COMMAND ${KINEMA} pose ${SHARED}/gltf/${model}/${model}.gltf --at ${at} --every ${v1}
+                  RESULT_VARIABLE rc OUTPUT_FILE ${TMP}/${model}_pose.json ERROR_VARIABLE err)
+  execute_process(COMMAND ${COMPARE} ${ref} ${TMP}/${model}_pose.json ${tolerance} RESULT_VARIABLE same OUTPUT_VARIABLE report ERROR_VARIABLE why)
+  if(rc EQUAL 0 AND same EQUAL 0)
+    message(STATUS "ok: kinema pose ${model} agrees with three.js: ${report}")
+  else()
+    message(SEND_ERROR "FAILED: kinema pose ${model}: status ${rc} ${err}\n${report}${why}")
+  endif()
+endforeach()
+expect(RC 0 OUT "\"joints\":..\"name\":\"Bone\"" ARGS pose ${SHARED}/gltf/RiggedSimple/RiggedSimple.gltf --fps 1 --method dual-quaternion --every 40)
+expect(RC 0 OUT "pose" ARGS pose --help)
+expect(RC 2 ERR "give the times with --at" ARGS pose ${SHARED}/gltf/CesiumMan/CesiumMan.gltf)
+expect(RC 2 ERR "AnimatedCube.gltf: the file has no skin" ARGS pose ${SHARED}/gltf/AnimatedCube/AnimatedCube.gltf --at 0)
+expect(RC 2 ERR "--method: expected linear or dual-quaternion" ARGS pose ${SHARED}/gltf/CesiumMan/CesiumMan.gltf --at 0 --method cubic)
+expect(RC 2 ERR "--every: expected a whole number from 1" ARGS pose ${SHARED}/gltf/CesiumMan/CesiumMan.gltf --at 0 --every 0)
+expect(RC 2 ERR "--clip: .*has no animation named \"Walk\"" ARGS pose ${SHARED}/gltf/CesiumMan/CesiumMan.gltf --at 0 --clip Walk)
+expect(RC 2 ERR "no-such.gltf" ARGS pose no-such.gltf --at 0)
+# A malformed skin: all-zero weights (the WEIGHTS_0 accessor without a buffer view), named with its accessor.
+file(READ ${SHARED}/gltf/RiggedSimple/RiggedSimple.gltf rigged)
+string(JSON rigged REMOVE "${rigged}" accessors 4 bufferView)
+file(MAKE_DIRECTORY ${TMP}/badskin)
+file(WRITE ${TMP}/badskin/RiggedSimple.gltf "${rigged}")
+file(COPY ${SHARED}/gltf/RiggedSimple/RiggedSimple0.bin DESTINATION ${TMP}/badskin)
+expect(RC 2 ERR "RiggedSimple.gltf: meshes\\[0\\].primitives\\[0\\]: attributes.JOINTS_0/WEIGHTS_0 \\(accessors 1, 4\\): vertex 0 influence 0: every weight of the vertex is zero"
+       ARGS pose ${TMP}/badskin/RiggedSimple.gltf --at 0)
+
 # --- particles: kinema run ---------------------------------------------------------------------
 # The lecture's explicit Euler example as a scene: (0.1, 0.2), (0.2, -0.6), (0.3, -2.4).
 file(REMOVE_RECURSE ${TMP}/lecture ${TMP}/fountain ${TMP}/bad)

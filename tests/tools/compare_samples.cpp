@@ -2,7 +2,10 @@
 // SPDX-FileCopyrightText: Kinema contributors
 // compare_samples REFERENCE OUTPUT TOLERANCE: checks that `kinema sample` output (OUTPUT) has the
 // shape of a reference_samples.json file (REFERENCE) and agrees with it within TOLERANCE, q and -q
-// counting as the same rotation. Prints the worst difference; exits 1 on any mismatch.
+// counting as the same rotation. For a reference_skinning.json (it has "meshes"), checks `kinema pose`
+// output instead: the same joints (three.js's sanitised names) and vertices, every position within
+// TOLERANCE times the model's size (the diagonal of the reference's box). Prints the worst
+// difference; exits 1 on any mismatch.
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -30,6 +33,50 @@ void compare(const nlohmann::json& a, const nlohmann::json& b, double tol, const
     check(d <= tol, where + "[" + std::to_string(i) + "]: " + a[i].dump() + " vs " + b[i].dump());
   }
 }
+// three.js's PropertyBinding.sanitizeNodeName ("Bone.001" -> "Bone001").
+std::string three_name(const std::string& name) {
+  std::string out;
+  for (char ch : name) {
+    if (ch == '[' || ch == ']' || ch == '.' || ch == ':' || ch == '/') continue;
+    out += ch == ' ' || ch == '\t' || ch == '\n' ? '_' : ch;
+  }
+  return out;
+}
+
+int compare_skinning(const nlohmann::json& ref, const nlohmann::json& out, double tol) {
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for (const auto& m : ref["meshes"])
+    for (const auto& frame : m["positions"])
+      for (std::size_t i = 0; i < frame.size(); ++i) {
+        lo[i % 3] = std::min(lo[i % 3], frame[i].get<double>());
+        hi[i % 3] = std::max(hi[i % 3], frame[i].get<double>());
+      }
+  const double size = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) + (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  const double abs_tol = tol * size;
+  compare(ref["times"], out["times"], 1e-12, "times", false);
+  check(ref["joints"].size() == out["joints"].size(), "joint count");
+  for (std::size_t j = 0; j < std::min(ref["joints"].size(), out["joints"].size()); ++j) {
+    const std::string where = "joints[" + std::to_string(j) + "]";
+    check(three_name(out["joints"][j]["name"].get<std::string>()) == ref["joints"][j]["name"].get<std::string>(), where + ".name");
+    for (std::size_t f = 0; f < ref["joints"][j]["positions"].size(); ++f) {
+      compare(ref["joints"][j]["positions"][f], out["joints"][j]["positions"][f], abs_tol, where + ".positions[" + std::to_string(f) + "]", false);
+    }
+  }
+  check(ref["meshes"].size() == out["meshes"].size(), "mesh count");
+  for (std::size_t m = 0; m < std::min(ref["meshes"].size(), out["meshes"].size()); ++m) {
+    const auto& a = ref["meshes"][m];
+    const auto& b = out["meshes"][m];
+    const std::string where = "meshes[" + std::to_string(m) + "]";
+    check(a["vertexCount"] == b["vertexCount"], where + ".vertexCount");
+    check(a["vertices"] == b["vertices"], where + ".vertices");
+    for (std::size_t f = 0; f < a["positions"].size(); ++f) {
+      compare(a["positions"][f], b["positions"][f], abs_tol, where + ".positions[" + std::to_string(f) + "]", false);
+    }
+  }
+  std::cout << "worst difference " << worst << " (" << worst / size << " of the model's size " << size << "), " << failures << " mismatches\n";
+  return failures == 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -45,6 +92,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   const double tol = std::stod(argv[3]);
+  if (ref.contains("meshes")) return compare_skinning(ref, out, tol);
   compare(ref["times"], out["times"], 1e-12, "times", false);
   check(ref["nodes"].size() == out["nodes"].size(), "node count");
   for (std::size_t n = 0; n < std::min(ref["nodes"].size(), out["nodes"].size()); ++n) {
