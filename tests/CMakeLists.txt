@@ -94,6 +94,6 @@ kinema_add_test_suite(kinema_surface_tests
   DEPENDS kinema::surface)
 
 kinema_add_test_suite(kinema_skeleton_tests
-  SOURCES skeleton/skeleton_test.cpp skeleton/skin_test.cpp
+  SOURCES skeleton/ik_test.cpp skeleton/skeleton_test.cpp skeleton/skin_test.cpp
   DEPENDS kinema::skeleton)
 target_compile_definitions(kinema_skeleton_tests PRIVATE KINEMA_SHARED_DATA_DIR="${KINEMA_SHARED_DATA_DIR}")

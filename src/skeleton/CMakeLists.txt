@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: MIT
 # SPDX-FileCopyrightText: Kinema contributors
 kinema_add_module(skeleton
-  SOURCES clip_binding.cpp gltf_character.cpp pose.cpp skeleton.cpp skin.cpp
+  SOURCES clip_binding.cpp gltf_character.cpp ik.cpp ik_ccd_wang1991.cpp ik_fabrik_aristidou2011.cpp ik_two_bone.cpp pose.cpp
+          skeleton.cpp skin.cpp
   DEPENDS kinema::anim)

@@ -1,0 +1,21 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: Kinema contributors
+#pragma once
+// FABRIK, forward and backward reaching inverse kinematics: A. Aristidou and J. Lasenby, "FABRIK:
+// A fast, iterative solver for the Inverse Kinematics problem", Graphical Models 73(5), 2011,
+// Algorithm 1. Joint positions are moved along lines (backward from the target, forward from the
+// root, keeping every bone's length); an unreachable target lays the chain out straight towards it.
+// The positions are then turned back into rotations, joint by joint from the root, each by the
+// shortest rotation that points its bone at its new child position (so each joint keeps its twist).
+#include <span>
+
+#include "kinema/skeleton/ik.h"
+
+namespace kinema::skeleton {
+
+/// Solves `chain` (root to effector, validate_chain()) towards `target` (model space, metres).
+/// `model` must hold the pose's current model matrices; both are updated.
+IkResult solve_fabrik_aristidou2011(const Skeleton& skeleton, std::span<const int> chain, const glm::vec3& target,
+                                    const IkSettings& settings, Pose& pose, std::span<glm::mat4> model) noexcept;
+
+}  // namespace kinema::skeleton
