@@ -23,7 +23,8 @@ for f in scenes/clips/*.json; do seed 0 "$f"; done
 shared=../shared/data/gltf
 if [ -d "$shared" ]; then
   # Self-contained .gltf seeds: the small sample files with their buffer inlined as a data URI.
-  for f in "$shared"/AnimatedCube/AnimatedCube.gltf "$shared"/InterpolationTest/InterpolationTest.gltf; do
+  for f in "$shared"/AnimatedCube/AnimatedCube.gltf "$shared"/InterpolationTest/InterpolationTest.gltf \
+           "$shared"/SimpleSkin/SimpleSkin.gltf "$shared"/RiggedSimple/RiggedSimple.gltf; do
     dir=$(dirname "$f")
     node -e '
       const fs = require("fs"), path = require("path");

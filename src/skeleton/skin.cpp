@@ -115,14 +115,24 @@ void skinning_matrices(const Skin& skin, std::span<const glm::mat4> model, std::
 
 namespace {
 
+// The skin's per-vertex arrays as raw pointers for the vertex loops (bind normals: nullptr when none).
+struct VertexArrays {
+  const std::uint16_t* joints;
+  const float* weights;
+  const glm::vec3* bind;
+  const glm::vec3* bind_normals;
+};
+
+VertexArrays vertex_arrays(const Skin& skin) noexcept {
+  return {skin.vertex_joints().data(), skin.vertex_weights().data(), skin.bind_positions().data(),
+          skin.bind_normals().empty() ? nullptr : skin.bind_normals().data()};
+}
+
 // Linear blend of N influences per vertex (N fixed: the loop unrolls and vectorises), the 3x4 part.
 template <int N>
 void linear_blend_range(const Skin& skin, const glm::mat4* m, std::size_t begin, std::size_t end, float* pos, float* nrm, int runtime_n) {
   const int per = N > 0 ? N : runtime_n;
-  const std::uint16_t* joints = skin.vertex_joints().data();
-  const float* weights = skin.vertex_weights().data();
-  const glm::vec3* bind = skin.bind_positions().data();
-  const glm::vec3* bind_n = skin.bind_normals().empty() ? nullptr : skin.bind_normals().data();
+  const auto [joints, weights, bind, bind_n] = vertex_arrays(skin);
   for (std::size_t v = begin; v < end; ++v) {
     const std::uint16_t* jv = joints + v * static_cast<std::size_t>(per);
     const float* wv = weights + v * static_cast<std::size_t>(per);
@@ -198,10 +208,7 @@ JointDq to_dual_quaternion(const glm::mat4& m, bool& rigid) {
 
 void dual_quaternion_range(const Skin& skin, const JointDq* dq, bool rigid, std::size_t begin, std::size_t end, float* pos, float* nrm) {
   const int per = skin.influences();
-  const std::uint16_t* joints = skin.vertex_joints().data();
-  const float* weights = skin.vertex_weights().data();
-  const glm::vec3* bind = skin.bind_positions().data();
-  const glm::vec3* bind_n = skin.bind_normals().empty() ? nullptr : skin.bind_normals().data();
+  const auto [joints, weights, bind, bind_n] = vertex_arrays(skin);
   for (std::size_t v = begin; v < end; ++v) {
     const std::uint16_t* jv = joints + v * static_cast<std::size_t>(per);
     const float* wv = weights + v * static_cast<std::size_t>(per);

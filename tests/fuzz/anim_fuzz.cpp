@@ -2,7 +2,8 @@
 // SPDX-FileCopyrightText: Kinema contributors
 // libFuzzer over the animation file readers: the first byte picks the reader (a Kinema clip in JSON,
 // a glTF file in JSON form, a binary .glb), the rest is the file. Whatever a reader accepts is also
-// built and sampled, so that a file that reads cleanly cannot crash playback either.
+// built and sampled, so that a file that reads cleanly cannot crash playback either; a glTF file's
+// skins are also built into a character (kinema::skeleton), posed and skinned both ways.
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
@@ -10,6 +11,9 @@
 
 #include "kinema/anim/clip_json.h"
 #include "kinema/anim/gltf.h"
+#include "kinema/skeleton/clip_binding.h"
+#include "kinema/skeleton/gltf_character.h"
+#include "kinema/skeleton/pose.h"
 
 namespace {
 
@@ -22,6 +26,26 @@ void play(const kinema::anim::RawClip& raw) {
   for (double t : {-1.0, 0.0, 0.25 * d, 0.5 * d, d, 2.0 * d + 0.1, 0.1 * d}) {
     clip->sample(t, cursor, out);
     clip->sample(t, out);
+  }
+}
+
+void pose_and_skin(const kinema::anim::GltfAnimations& file) {
+  using namespace kinema::skeleton;
+  auto character = character_from_gltf(file, "fuzz.gltf");
+  if (!character) return;
+  Pose pose = character->skeleton.rest_pose();
+  std::vector<glm::mat4> world(character->skeleton.joint_count());
+  for (const auto& clip : character->clips) {
+    ClipSampler sampler(character->skeleton, clip);
+    sampler.sample(0.5 * clip.duration(), pose);
+  }
+  local_to_model(character->skeleton, pose, world);
+  for (const CharacterMesh& mesh : character->meshes) {
+    std::vector<glm::mat4> matrices(mesh.skin.joint_count());
+    skinning_matrices(mesh.skin, world, matrices);
+    std::vector<float> positions(3 * mesh.skin.vertex_count()), normals(positions.size());
+    skin_vertices(mesh.skin, SkinningMethod::LinearBlend, matrices, positions, normals);
+    skin_vertices(mesh.skin, SkinningMethod::DualQuaternionKavan2007, matrices, positions, normals);
   }
 }
 
@@ -43,6 +67,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       for (const auto& clip : gltf->clips) play(clip);
       std::vector<double> times = {0.0, 0.5, 1.0};
       (void)kinema::anim::sample_nodes(*gltf, times);
+      pose_and_skin(*gltf);
     }
   }
   return 0;

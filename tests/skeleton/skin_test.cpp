@@ -15,6 +15,7 @@
 #include "kinema/skeleton/clip_binding.h"
 #include "kinema/skeleton/gltf_character.h"
 #include "kinema/skeleton/pose.h"
+#include "tools/three_names.h"
 
 namespace kinema::skeleton {
 namespace {
@@ -36,15 +37,7 @@ struct Agreement {
   std::size_t checked = 0;
 };
 
-// three.js's PropertyBinding.sanitizeNodeName: the names its bones get ("Bone.001" -> "Bone001").
-std::string three_name(const std::string& name) {
-  std::string out;
-  for (char ch : name) {
-    if (ch == '[' || ch == ']' || ch == '.' || ch == ':' || ch == '/') continue;
-    out += ch == ' ' || ch == '\t' || ch == '\n' ? '_' : ch;
-  }
-  return out;
-}
+using test::three_name;
 
 // The reference plays its clip through an AnimationAction, whose default is LoopRepeat: a time at or
 // past the duration wraps to the start (CesiumMan's t = 2 is its first key again).

@@ -13,6 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "three_names.h"
+
 namespace {
 int failures = 0;
 double worst = 0.0;
@@ -33,15 +35,7 @@ void compare(const nlohmann::json& a, const nlohmann::json& b, double tol, const
     check(d <= tol, where + "[" + std::to_string(i) + "]: " + a[i].dump() + " vs " + b[i].dump());
   }
 }
-// three.js's PropertyBinding.sanitizeNodeName ("Bone.001" -> "Bone001").
-std::string three_name(const std::string& name) {
-  std::string out;
-  for (char ch : name) {
-    if (ch == '[' || ch == ']' || ch == '.' || ch == ':' || ch == '/') continue;
-    out += ch == ' ' || ch == '\t' || ch == '\n' ? '_' : ch;
-  }
-  return out;
-}
+using kinema::test::three_name;
 
 int compare_skinning(const nlohmann::json& ref, const nlohmann::json& out, double tol) {
   double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
