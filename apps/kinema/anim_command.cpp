@@ -45,25 +45,6 @@ int error(const std::string& command, const std::string& message) {
   return 2;
 }
 
-Result<std::vector<double>> times_for(const SampleOptions& o, double end) {
-  if (!o.at.empty() && o.fps > 0.0) return fail("give --at or --fps, not both");
-  if (!o.at.empty()) {
-    auto t = parse_number_list(o.at);
-    if (!t) return tl::unexpected(t.error().within("--at"));
-    return t;
-  }
-  if (!(o.fps > 0.0) || !std::isfinite(o.fps)) return fail("--fps: expected a rate above 0 (or give --at)");
-  if (end / o.fps > 0.0 && end * o.fps > 10'000'000) return fail("--fps: more than 10 million samples");
-  std::vector<double> times;
-  for (long long i = 0;; ++i) {
-    const double t = static_cast<double>(i) / o.fps;
-    if (t > end + 1e-9) break;
-    times.push_back(t);
-  }
-  if (times.empty() || std::abs(times.back() - end) > 1e-9) times.push_back(end);
-  return times;
-}
-
 json vec(std::initializer_list<double> v) {
   json a = json::array();
   for (double x : v) a.push_back(for_output(x));
@@ -87,7 +68,7 @@ int sample_gltf(const SampleOptions& o) {
     auto clip = anim::Clip::build(raw);
     if (clip) end = std::max(end, clip->duration());
   }
-  auto times = times_for(o, end);
+  auto times = sample_times(o.at, o.fps, end, 10'000'000);
   if (!times) return error("sample", times.error().message);
   auto sampled = anim::sample_nodes(*file, *times);
   if (!sampled) return error("sample", o.file + ": " + sampled.error().message);
@@ -127,7 +108,7 @@ int sample_clip(const SampleOptions& o) {
   }
   auto clip = anim::Clip::build(*raw);
   if (!clip) return error("sample", o.file + ": " + clip.error().message);
-  auto times = times_for(o, clip->duration());
+  auto times = sample_times(o.at, o.fps, clip->duration(), 10'000'000);
   if (!times) return error("sample", times.error().message);
   json out;
   out["clip"] = clip->name();

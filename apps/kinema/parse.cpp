@@ -97,6 +97,25 @@ Result<TimedPoints> parse_timed_points(const std::string& text) {
   return out;
 }
 
+Result<std::vector<double>> sample_times(const std::string& at, double fps, double end, std::size_t max_samples) {
+  if (!at.empty() && fps > 0.0) return fail("give --at or --fps, not both");
+  if (!at.empty()) {
+    auto t = parse_number_list(at);
+    if (!t) return tl::unexpected(t.error().within("--at"));
+    return t;
+  }
+  if (!(fps > 0.0) || !std::isfinite(fps)) return fail("--fps: expected a rate above 0 (or give --at)");
+  if (end * fps > static_cast<double>(max_samples)) return fail("--fps: more than " + std::to_string(max_samples) + " samples");
+  std::vector<double> times;
+  for (long long i = 0;; ++i) {
+    const double t = static_cast<double>(i) / fps;
+    if (t > end + 1e-9) break;
+    times.push_back(t);
+  }
+  if (times.empty() || std::abs(times.back() - end) > 1e-9) times.push_back(end);
+  return times;
+}
+
 double for_output(double x) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.15g", x);

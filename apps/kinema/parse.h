@@ -26,6 +26,11 @@ struct TimedPoints {
 };
 Result<TimedPoints> parse_timed_points(const std::string& text);
 
+/// The times a command samples at: those of `at` ("t1,t2,...", errors named "--at: ...") or, with
+/// `fps` > 0, 0, 1/fps, 2/fps, ... up to `end` (s), and `end` itself; never both, and at most
+/// `max_samples` from a rate.
+Result<std::vector<double>> sample_times(const std::string& at, double fps, double end, std::size_t max_samples);
+
 /// A number written for people: at most 15 significant digits, so 140.352 prints as 140.352 and
 /// not as 140.35199999999998.
 double for_output(double x);

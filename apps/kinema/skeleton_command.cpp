@@ -54,7 +54,6 @@ CLI::App* add_pose_command(CLI::App& app, PoseOptions& o) {
 
 int run_pose_command(const PoseOptions& o) {
   if (o.at.empty() && !(o.fps > 0.0)) return error("give the times with --at t1,t2,... or --fps N");
-  if (!o.at.empty() && o.fps > 0.0) return error("give --at or --fps, not both");
   if (o.every < 1) return error("--every: expected a whole number from 1, found " + std::to_string(o.every));
   skeleton::SkinningMethod method = skeleton::SkinningMethod::LinearBlend;
   if (o.method == "dual-quaternion") method = skeleton::SkinningMethod::DualQuaternionKavan2007;
@@ -72,16 +71,9 @@ int run_pose_command(const PoseOptions& o) {
   }
   if (!o.clip.empty() && clip == nullptr) return error("--clip: " + o.file + " has no animation named \"" + o.clip + "\" (it has: " + names + ")");
   const double duration = clip != nullptr ? clip->duration() : 0.0;
-  std::vector<double> times;
-  if (!o.at.empty()) {
-    auto t = parse_number_list(o.at);
-    if (!t) return error(t.error().within("--at").message);
-    times = *t;
-  } else {
-    if (!std::isfinite(o.fps) || duration * o.fps > 100'000) return error("--fps: more than 100 000 samples");
-    for (long long i = 0; static_cast<double>(i) / o.fps <= duration + 1e-9; ++i) times.push_back(static_cast<double>(i) / o.fps);
-    if (std::abs(times.back() - duration) > 1e-9) times.push_back(duration);
-  }
+  auto sampled = sample_times(o.at, o.fps, duration, 100'000);
+  if (!sampled) return error(sampled.error().message);
+  const std::vector<double>& times = *sampled;
 
   json out;
   out["description"] = "Kinema pose of " + o.file + (o.method == "linear" ? " (linear blend skinning)" : " (dual quaternion skinning)");
