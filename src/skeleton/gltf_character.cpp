@@ -54,6 +54,8 @@ Result<Character> character_from_gltf(const anim::GltfAnimations& file, const st
   if (!skeleton) return tl::unexpected(skeleton.error().within(source + ": nodes"));
   c.skeleton = std::move(*skeleton);
 
+  // Each skin's inverse bind matrices, float as the skins use them, checked once for all its meshes.
+  std::vector<std::vector<glm::mat4>> inverse_binds(file.skins.size());
   for (std::size_t s = 0; s < file.skins.size(); ++s) {
     const anim::GltfSkin& skin = file.skins[s];
     CharacterSkin cs;
@@ -61,15 +63,18 @@ Result<Character> character_from_gltf(const anim::GltfAnimations& file, const st
     for (int j : skin.joints) cs.joints.push_back(c.skeleton.find_node(j));
     cs.root = skin.skeleton < 0 ? -1 : c.skeleton.find_node(skin.skeleton);
     c.skins.push_back(std::move(cs));
+    inverse_binds[s].assign(skin.inverse_bind.begin(), skin.inverse_bind.end());
+    if (auto ok = validate_inverse_bind(inverse_binds[s]); !ok) {
+      return tl::unexpected(ok.error().within(source + ": skins[" + std::to_string(s) + "].inverseBindMatrices (accessor " +
+                                              std::to_string(skin.inverse_bind_accessor) + ")"));
+    }
   }
   for (const anim::GltfSkinnedPrimitive& prim : file.skinned_primitives) {
     const std::string at = source + ": meshes[" + std::to_string(prim.mesh) + "].primitives[" + std::to_string(prim.primitive) + "]";
     if (prim.joint_sets.empty()) return fail(at + ".attributes: a skinned primitive needs JOINTS_0 and WEIGHTS_0");
-    const anim::GltfSkin& gskin = file.skins[static_cast<std::size_t>(prim.skin)];
     RawSkin rs;
     rs.joints = c.skins[static_cast<std::size_t>(prim.skin)].joints;
-    rs.inverse_bind.reserve(gskin.inverse_bind.size());
-    for (const Mat4& m : gskin.inverse_bind) rs.inverse_bind.emplace_back(m);
+    rs.inverse_bind = inverse_binds[static_cast<std::size_t>(prim.skin)];
     const std::size_t vertices = prim.positions.size() / 3;
     rs.positions.resize(vertices);
     for (std::size_t v = 0; v < vertices; ++v) rs.positions[v] = glm::vec3(prim.positions[3 * v], prim.positions[3 * v + 1], prim.positions[3 * v + 2]);
@@ -92,14 +97,7 @@ Result<Character> character_from_gltf(const anim::GltfAnimations& file, const st
                                      std::to_string(prim.joints_accessors[k]) + ", " + std::to_string(prim.weights_accessors[k]) + ")");
     }
     auto built = Skin::build(rs, c.skeleton.joint_count());
-    if (!built) {
-      std::string where = at;
-      if (built.error().message.rfind("inverse bind matrix", 0) == 0) {
-        where = source + ": skins[" + std::to_string(prim.skin) + "].inverseBindMatrices (accessor " +
-                std::to_string(gskin.inverse_bind_accessor) + ")";
-      }
-      return tl::unexpected(built.error().within(where));
-    }
+    if (!built) return tl::unexpected(built.error().within(at));
     CharacterMesh mesh;
     mesh.name = prim.name;
     mesh.node = prim.node;
@@ -120,8 +118,7 @@ Result<Character> character_from_gltf(const anim::GltfAnimations& file, const st
 Result<Character> read_gltf_character(const std::string& path) {
   auto file = anim::read_gltf(path);
   if (!file) return tl::unexpected(file.error());
-  std::string name = path;
-  return character_from_gltf(*file, name);
+  return character_from_gltf(*file, path);
 }
 
 }  // namespace kinema::skeleton

@@ -25,19 +25,9 @@ std::string influence_at(const RawSkin& raw, std::size_t v, int k) {
 
 }  // namespace
 
-Result<Skin> Skin::build(const RawSkin& raw, std::size_t skeleton_joints) {
-  const std::size_t joints = raw.joints.size();
-  if (joints == 0) return fail("joints: a skin needs at least one joint");
-  if (joints > 65535) return fail("joints: " + std::to_string(joints) + " joints, at most 65535");
-  if (raw.inverse_bind.size() != joints) {
-    return fail("inverse bind matrices: " + std::to_string(raw.inverse_bind.size()) + " for " + std::to_string(joints) + " joints");
-  }
-  for (std::size_t j = 0; j < joints; ++j) {
-    if (raw.joints[j] < 0 || static_cast<std::size_t>(raw.joints[j]) >= skeleton_joints) {
-      return fail("joints[" + std::to_string(j) + "]: skeleton joint " + std::to_string(raw.joints[j]) + " is out of range (the skeleton has " +
-                  std::to_string(skeleton_joints) + ")");
-    }
-    const glm::mat4& m = raw.inverse_bind[j];
+Status validate_inverse_bind(std::span<const glm::mat4> inverse_bind) {
+  for (std::size_t j = 0; j < inverse_bind.size(); ++j) {
+    const glm::mat4& m = inverse_bind[j];
     bool ok = true;
     for (int c = 0; c < 4; ++c)
       for (int r = 0; r < 4; ++r) ok &= std::isfinite(m[c][r]);
@@ -50,6 +40,23 @@ Result<Skin> Skin::build(const RawSkin& raw, std::size_t skeleton_joints) {
       return fail("inverse bind matrix " + std::to_string(j) + ": not invertible (determinant " + to_text(det) + ")");
     }
   }
+  return {};
+}
+
+Result<Skin> Skin::build(const RawSkin& raw, std::size_t skeleton_joints) {
+  const std::size_t joints = raw.joints.size();
+  if (joints == 0) return fail("joints: a skin needs at least one joint");
+  if (joints > 65535) return fail("joints: " + std::to_string(joints) + " joints, at most 65535");
+  if (raw.inverse_bind.size() != joints) {
+    return fail("inverse bind matrices: " + std::to_string(raw.inverse_bind.size()) + " for " + std::to_string(joints) + " joints");
+  }
+  for (std::size_t j = 0; j < joints; ++j) {
+    if (raw.joints[j] < 0 || static_cast<std::size_t>(raw.joints[j]) >= skeleton_joints) {
+      return fail("joints[" + std::to_string(j) + "]: skeleton joint " + std::to_string(raw.joints[j]) + " is out of range (the skeleton has " +
+                  std::to_string(skeleton_joints) + ")");
+    }
+  }
+  if (auto ok = validate_inverse_bind(raw.inverse_bind); !ok) return tl::unexpected(ok.error());
   const std::size_t n = raw.positions.size();
   if (raw.influences < 1) return fail("influences: expected at least 1 per vertex, found " + std::to_string(raw.influences));
   const auto per = static_cast<std::size_t>(raw.influences);

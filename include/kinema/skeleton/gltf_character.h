@@ -40,7 +40,9 @@ struct Character {
 };
 
 /// Reads a .gltf or .glb file. Errors name the file and the accessor or JSON path at fault
-/// ("CesiumMan.gltf: meshes[0].primitives[0].attributes.WEIGHTS_0 (accessor 5): vertex 12: ...").
+/// ("CesiumMan.gltf: meshes[0].primitives[0]: attributes.JOINTS_0/WEIGHTS_0 (accessors 1, 5): vertex 12
+/// influence 0: weight -0.25 is negative", "...: skins[0].inverseBindMatrices (accessor 9): inverse bind
+/// matrix 0: not invertible (determinant 0)").
 Result<Character> read_gltf_character(const std::string& path);
 
 /// The same from a file already read (`source` names it in errors).

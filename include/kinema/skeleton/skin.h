@@ -33,6 +33,11 @@ struct RawSkin {
   std::vector<std::string> influence_sources;
 };
 
+/// Checks inverse bind matrices: every entry finite, the 3x3 part invertible with room to spare.
+/// Errors name the matrix ("inverse bind matrix 3: not invertible (determinant 0)"). Skin::build
+/// calls it; a file's reader calls it once per skin, before the skin's meshes are built.
+Status validate_inverse_bind(std::span<const glm::mat4> inverse_bind);
+
 /// An immutable skin. Influences are normalised to sum to 1 per vertex and padded to 4 or 8 (or
 /// kept as given above 8) with zero weights on the vertex's first joint.
 class Skin {
