@@ -26,7 +26,8 @@ Skeleton humanoid64() {
   Pcg32 rng(64);
   const auto add = [&](int parent) {
     RawJoint j;
-    j.name = "j" + std::to_string(raw.joints.size());
+    j.name = "j";  // (not "j" + std::to_string(n): GCC 12's false -Wrestrict at -O3, its bug 105329)
+    j.name += std::to_string(raw.joints.size());
     j.parent = parent;
     j.rest.translation = glm::vec3(rng.uniform(-0.1, 0.1), rng.uniform(0.05, 0.2), rng.uniform(-0.1, 0.1));
     j.rest.rotation = glm::normalize(glm::quat(1.0F, static_cast<float>(rng.uniform(-0.2, 0.2)), static_cast<float>(rng.uniform(-0.2, 0.2)),
@@ -122,7 +123,8 @@ const ChainCase& chain10() {
     RawSkeleton raw;
     for (int i = 0; i < 10; ++i) {
       RawJoint j;
-      j.name = "j" + std::to_string(i);
+      j.name = "j";  // (not "j" + std::to_string(i): GCC 12's false -Wrestrict, bug 105329)
+      j.name += std::to_string(i);
       j.parent = i - 1;
       j.rest.translation = i == 0 ? glm::vec3(0.0F) : glm::vec3(0.0F, 0.1F, 0.0F);
       raw.joints.push_back(j);

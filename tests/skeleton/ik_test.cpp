@@ -20,7 +20,8 @@ Skeleton straight_chain(int joints, float bone) {
   RawSkeleton raw;
   for (int i = 0; i < joints; ++i) {
     RawJoint j;
-    j.name = "j" + std::to_string(i);
+    j.name = "j";  // (not "j" + std::to_string(i): GCC 12's false -Wrestrict at -O3, its bug 105329)
+    j.name += std::to_string(i);
     j.parent = i - 1;
     j.rest.translation = i == 0 ? glm::vec3(0.0F) : glm::vec3(0.0F, bone, 0.0F);
     raw.joints.push_back(j);

@@ -82,7 +82,9 @@ Skeleton random_skeleton(Pcg32& rng, int n) {
   for (int i = 0; i < n; ++i) {
     const int parent = i == 0 ? -1 : static_cast<int>(rng.bounded(static_cast<std::uint32_t>(i)));
     glm::quat q(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
-    RawJoint j = joint("j" + std::to_string(i), parent, glm::vec3(rng.uniform(-1, 1), rng.uniform(0, 1), rng.uniform(-1, 1)), q);
+    std::string name = "j";  // (not "j" + std::to_string(i): GCC 12's false -Wrestrict at -O3, its bug 105329)
+    name += std::to_string(i);
+    RawJoint j = joint(name, parent, glm::vec3(rng.uniform(-1, 1), rng.uniform(0, 1), rng.uniform(-1, 1)), q);
     j.rest.scale = glm::vec3(rng.uniform(0.5, 1.5), rng.uniform(0.5, 1.5), rng.uniform(0.5, 1.5));
     raw.joints.push_back(j);
   }
