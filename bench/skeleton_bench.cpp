@@ -6,11 +6,15 @@
 // reachable targets (CCD, FABRIK; mean sweeps as a counter) and two-bone per solve.
 #include <benchmark/benchmark.h>
 
+#include <array>
 #include <cmath>
 
 #include "kinema/core/random.h"
 #include "kinema/skeleton/ik_ccd_wang1991.h"
+#include "kinema/skeleton/ik_dls_wampler1986.h"
 #include "kinema/skeleton/ik_fabrik_aristidou2011.h"
+#include "kinema/skeleton/ik_jacobian_transpose_wolovich1984.h"
+#include "kinema/skeleton/ik_sdls_buss2005.h"
 #include "kinema/skeleton/ik_two_bone.h"
 #include "kinema/skeleton/pose.h"
 #include "kinema/skeleton/skin.h"
@@ -141,7 +145,7 @@ const ChainCase& chain10() {
   return c;
 }
 
-using Solver = IkResult (*)(const Skeleton&, std::span<const int>, const glm::vec3&, const IkSettings&, Pose&, std::span<glm::mat4>) noexcept;
+using Solver = IkResult (*)(const Skeleton&, const IkChain&, const IkGoal&, const IkSettings&, Pose&, std::span<glm::mat4>);
 
 void run_chain(benchmark::State& state, Solver solve) {
   const ChainCase& c = chain10();
@@ -156,7 +160,7 @@ void run_chain(benchmark::State& state, Solver solve) {
   for (auto _ : state) {
     pose = c.skeleton.rest_pose();
     model = rest_model;
-    const IkResult r = solve(c.skeleton, c.chain, c.targets[i++ % c.targets.size()], settings, pose, model);
+    const IkResult r = solve(c.skeleton, IkChain{c.chain}, c.targets[i++ % c.targets.size()], settings, pose, model);
     sweeps += r.iterations;
     reached += r.reached ? 1 : 0;
     benchmark::DoNotOptimize(pose.rotation.data());
@@ -167,8 +171,16 @@ void run_chain(benchmark::State& state, Solver solve) {
 
 void BM_IkCcdWang1991_Chain10(benchmark::State& state) { run_chain(state, &solve_ccd_wang1991); }
 void BM_IkFabrikAristidou2011_Chain10(benchmark::State& state) { run_chain(state, &solve_fabrik_aristidou2011); }
+void BM_IkJacobianTransposeWolovich1984_Chain10(benchmark::State& state) { run_chain(state, &solve_jacobian_transpose_wolovich1984); }
+void BM_IkDlsWampler1986_Chain10(benchmark::State& state) { run_chain(state, &solve_dls_wampler1986); }
+void BM_IkSdlsBuss2005_Chain10(benchmark::State& state) { run_chain(state, &solve_sdls_buss2005); }
 BENCHMARK(BM_IkCcdWang1991_Chain10)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_IkFabrikAristidou2011_Chain10)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_IkJacobianTransposeWolovich1984_Chain10)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_IkDlsWampler1986_Chain10)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_IkSdlsBuss2005_Chain10)->Unit(benchmark::kMicrosecond);
+
+constexpr std::array<int, 3> kLeg = {0, 1, 2};
 
 void BM_IkTwoBone(benchmark::State& state) {
   RawSkeleton raw;
@@ -192,7 +204,7 @@ void BM_IkTwoBone(benchmark::State& state) {
   for (auto _ : state) {
     pose = s.rest_pose();
     model = rest_model;
-    const IkResult r = solve_two_bone(s, 0, 1, 2, targets[i++ % targets.size()], TwoBoneSettings{}, pose, model);
+    const IkResult r = solve_two_bone(s, IkChain{kLeg}, targets[i++ % targets.size()], TwoBoneSettings{}, pose, model);
     benchmark::DoNotOptimize(r);
   }
 }

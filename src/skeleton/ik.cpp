@@ -2,22 +2,33 @@
 // SPDX-FileCopyrightText: Kinema contributors
 #include "kinema/skeleton/ik.h"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "kinema/skeleton/pose.h"
 
 namespace kinema::skeleton {
 
-Status validate_chain(const Skeleton& skeleton, std::span<const int> chain) {
-  if (chain.size() < 2) return fail("chain: expected at least two joints, found " + std::to_string(chain.size()));
-  for (std::size_t i = 0; i < chain.size(); ++i) {
-    if (chain[i] < 0 || static_cast<std::size_t>(chain[i]) >= skeleton.joint_count()) {
-      return fail("chain[" + std::to_string(i) + "]: joint " + std::to_string(chain[i]) + " is out of range (the skeleton has " +
+Status validate_chain(const Skeleton& skeleton, const IkChain& chain) {
+  const auto& joints = chain.joints;
+  if (joints.size() < 2) return fail("chain: expected at least two joints, found " + std::to_string(joints.size()));
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    if (joints[i] < 0 || static_cast<std::size_t>(joints[i]) >= skeleton.joint_count()) {
+      return fail("chain[" + std::to_string(i) + "]: joint " + std::to_string(joints[i]) + " is out of range (the skeleton has " +
                   std::to_string(skeleton.joint_count()) + ")");
     }
-    if (i > 0 && skeleton.parents()[static_cast<std::size_t>(chain[i])] != chain[i - 1]) {
-      return fail("chain[" + std::to_string(i) + "]: joint " + std::to_string(chain[i]) + "'s parent is not chain[" + std::to_string(i - 1) +
-                  "] (joint " + std::to_string(chain[i - 1]) + ")");
+    if (i > 0 && skeleton.parents()[static_cast<std::size_t>(joints[i])] != joints[i - 1]) {
+      return fail("chain[" + std::to_string(i) + "]: joint " + std::to_string(joints[i]) + "'s parent is not chain[" + std::to_string(i - 1) +
+                  "] (joint " + std::to_string(joints[i - 1]) + ")");
+    }
+  }
+  if (!chain.limits.empty()) {
+    if (chain.limits.size() != joints.size()) {
+      return fail("limits: expected one per joint (" + std::to_string(joints.size()) + "), found " + std::to_string(chain.limits.size()));
+    }
+    for (std::size_t i = 0; i < joints.size(); ++i) {
+      if (auto ok = validate(chain.limits[i]); !ok) return tl::unexpected(ok.error().within("limits[" + std::to_string(i) + "]"));
     }
   }
   return {};
@@ -39,13 +50,37 @@ glm::quat rotation_between(const glm::vec3& from, const glm::vec3& to) noexcept 
   return glm::normalize(glm::quat(1.0F + d, c.x, c.y, c.z));
 }
 
-void rotate_in_model_space(const Skeleton& skeleton, int joint, const glm::quat& turn, Pose& pose, std::span<glm::mat4> model) noexcept {
+glm::quat model_rotation(std::span<const glm::mat4> model, int joint) noexcept {
+  return decompose(model[static_cast<std::size_t>(joint)]).rotation;
+}
+
+void rotate_in_model_space(const Skeleton& skeleton, int joint, const glm::quat& turn, Pose& pose, std::span<glm::mat4> model,
+                           const JointLimit* limit) noexcept {
   const auto j = static_cast<std::size_t>(joint);
   const int p = skeleton.parents()[j];
+  glm::quat t = turn;
+  if (limit != nullptr && limit->stiffness > 0.0F) t = glm::slerp(glm::quat(1.0F, 0.0F, 0.0F, 0.0F), turn, 1.0F - limit->stiffness);
   // The parent's model rotation (its matrix without scale): the turn seen from the parent's frame.
-  const glm::quat parent = p < 0 ? glm::quat(1.0F, 0.0F, 0.0F, 0.0F) : decompose(model[static_cast<std::size_t>(p)]).rotation;
-  pose.rotation[j] = glm::normalize(glm::inverse(parent) * turn * parent * pose.rotation[j]);
+  const glm::quat parent = p < 0 ? glm::quat(1.0F, 0.0F, 0.0F, 0.0F) : model_rotation(model, p);
+  glm::quat local = glm::normalize(glm::inverse(parent) * t * parent * pose.rotation[j]);
+  if (limit != nullptr) local = clamp_to_limit(*limit, skeleton.rest_pose().rotation[j], local);
+  pose.rotation[j] = local;
   local_to_model(skeleton, pose, joint, model);
+}
+
+void orient_effector(const Skeleton& skeleton, const IkChain& chain, const IkGoal& goal, Pose& pose, std::span<glm::mat4> model) noexcept {
+  if (!goal.orientation) return;
+  const int e = chain.joints.back();
+  const glm::quat now = model_rotation(model, e);
+  rotate_in_model_space(skeleton, e, glm::normalize(*goal.orientation * glm::inverse(now)), pose, model, chain.limit(chain.joints.size() - 1));
+}
+
+void measure(const IkChain& chain, const IkGoal& goal, std::span<const glm::mat4> model, const IkSettings& settings,
+             IkResult& result) noexcept {
+  const auto e = static_cast<std::size_t>(chain.joints.back());
+  result.error = glm::length(glm::vec3(model[e][3]) - goal.position);
+  result.angular_error = goal.orientation ? angle_between(model_rotation(model, chain.joints.back()), *goal.orientation) : 0.0F;
+  result.reached = result.error <= settings.tolerance && result.angular_error <= settings.angular_tolerance;
 }
 
 }  // namespace kinema::skeleton

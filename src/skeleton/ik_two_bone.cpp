@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "kinema/skeleton/pose.h"
+
 namespace kinema::skeleton {
 
 float soft_reach(float distance, float reach, float soften) noexcept {
@@ -15,11 +17,14 @@ float soft_reach(float distance, float reach, float soften) noexcept {
   return start + span * (1.0F - std::exp(-(distance - start) / span));
 }
 
-IkResult solve_two_bone(const Skeleton& skeleton, int start, int mid, int end, const glm::vec3& target, const TwoBoneSettings& settings,
-                        Pose& pose, std::span<glm::mat4> model) noexcept {
+IkResult solve_two_bone(const Skeleton& skeleton, const IkChain& chain, const IkGoal& goal, const TwoBoneSettings& settings, Pose& pose,
+                        std::span<glm::mat4> model) noexcept {
   IkResult r;
   r.iterations = 1;
-  const auto s = static_cast<std::size_t>(start), m = static_cast<std::size_t>(mid), e = static_cast<std::size_t>(end);
+  const int start = chain.joints[0], mid = chain.joints[1];
+  const auto s = static_cast<std::size_t>(start), m = static_cast<std::size_t>(mid), e = static_cast<std::size_t>(chain.joints[2]);
+  const glm::vec3 target = goal.position;
+  const glm::quat start_before = pose.rotation[s], mid_before = pose.rotation[m];
   const glm::vec3 ps(model[s][3]);
   glm::vec3 pm(model[m][3]), pe(model[e][3]);
   const float a = glm::length(pm - ps), b = glm::length(pe - pm);
@@ -57,8 +62,22 @@ IkResult solve_two_bone(const Skeleton& skeleton, int start, int mid, int end, c
     pe = glm::vec3(model[e][3]);
     rotate_in_model_space(skeleton, start, rotation_between(pe - ps, to_target), pose, model);
   }
-  r.error = glm::length(glm::vec3(model[e][3]) - target);
-  r.reached = r.error <= settings.tolerance;
+  // Stiffness keeps part of each joint's old rotation; limits clamp what is left.
+  if (!chain.limits.empty()) {
+    const glm::quat before[2] = {start_before, mid_before};
+    for (std::size_t k = 0; k < 2; ++k) {
+      const JointLimit& limit = chain.limits[k];
+      const auto j = static_cast<std::size_t>(chain.joints[k]);
+      if (limit.stiffness > 0.0F) pose.rotation[j] = glm::normalize(glm::slerp(before[k], pose.rotation[j], 1.0F - limit.stiffness));
+      pose.rotation[j] = clamp_to_limit(limit, skeleton.rest_pose().rotation[j], pose.rotation[j]);
+    }
+    local_to_model(skeleton, pose, start, model);
+  }
+  orient_effector(skeleton, chain, goal, pose, model);
+  IkSettings measured;
+  measured.tolerance = settings.tolerance;
+  measured.angular_tolerance = settings.angular_tolerance;
+  measure(chain, goal, model, measured, r);
   return r;
 }
 

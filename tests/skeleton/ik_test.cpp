@@ -2,13 +2,19 @@
 // SPDX-FileCopyrightText: Kinema contributors
 #include "kinema/skeleton/ik.h"
 
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <utility>
 
 #include <gtest/gtest.h>
 
 #include "kinema/core/random.h"
 #include "kinema/skeleton/ik_ccd_wang1991.h"
+#include "kinema/skeleton/ik_dls_wampler1986.h"
 #include "kinema/skeleton/ik_fabrik_aristidou2011.h"
+#include "kinema/skeleton/ik_jacobian_transpose_wolovich1984.h"
+#include "kinema/skeleton/ik_sdls_buss2005.h"
 #include "kinema/skeleton/ik_two_bone.h"
 #include "kinema/skeleton/pose.h"
 
@@ -35,6 +41,8 @@ std::vector<int> all_joints(const Skeleton& s) {
   return chain;
 }
 
+float uf(Pcg32& rng, float lo, float hi) { return static_cast<float>(rng.uniform(lo, hi)); }
+
 glm::vec3 random_in_ball(Pcg32& rng, float radius) {
   for (;;) {
     const glm::vec3 p(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
@@ -42,13 +50,14 @@ glm::vec3 random_in_ball(Pcg32& rng, float radius) {
   }
 }
 
-using Solver = IkResult (*)(const Skeleton&, std::span<const int>, const glm::vec3&, const IkSettings&, Pose&, std::span<glm::mat4>) noexcept;
+using Solver = IkResult (*)(const Skeleton&, const IkChain&, const IkGoal&, const IkSettings&, Pose&, std::span<glm::mat4>);
 
 // On random targets (reachable and not): `reached` is exactly error <= tolerance, and the error is
 // the effector's distance measured again from the returned pose by forward kinematics.
 void expect_truthful(Solver solve, const char* name, int at_least_reached) {
   const Skeleton s = straight_chain(10, 0.1F);  // reach 0.9 m
-  const std::vector<int> chain = all_joints(s);
+  const std::vector<int> joints = all_joints(s);
+  const IkChain chain{joints};
   ASSERT_TRUE(validate_chain(s, chain));
   Pcg32 rng(2011);
   IkSettings settings;
@@ -71,6 +80,7 @@ void expect_truthful(Solver solve, const char* name, int at_least_reached) {
   }
   // About 0.9^3 / 1.2^3 = 42% of the ball is within reach (about 4200 targets). FABRIK reaches nearly
   // all of them in its 100 sweeps; CCD converges slowly near the root and reaches about 3100.
+  std::printf("%s reached %d of 10000 random targets\n", name, reached);
   EXPECT_GT(reached, at_least_reached) << name;
   EXPECT_LT(reached, 4400) << name;
 }
@@ -79,10 +89,17 @@ TEST(IkCcdWang1991, ReportsReachedExactlyWhenTheErrorIsWithinTolerance) { expect
 TEST(IkFabrikAristidou2011, ReportsReachedExactlyWhenTheErrorIsWithinTolerance) {
   expect_truthful(&solve_fabrik_aristidou2011, "FABRIK", 3800);
 }
+TEST(IkJacobianTransposeWolovich1984, ReportsReachedExactlyWhenTheErrorIsWithinTolerance) {
+  expect_truthful(&solve_jacobian_transpose_wolovich1984, "Jacobian transpose", 2800);
+}
+// The damped methods reach every reachable target but the few within a millimetre of full reach.
+TEST(IkDlsWampler1986, ReportsReachedExactlyWhenTheErrorIsWithinTolerance) { expect_truthful(&solve_dls_wampler1986, "DLS", 4200); }
+TEST(IkSdlsBuss2005, ReportsReachedExactlyWhenTheErrorIsWithinTolerance) { expect_truthful(&solve_sdls_buss2005, "SDLS", 4200); }
 
 TEST(IkFabrikAristidou2011, LaysTheChainStraightTowardsAnUnreachableTarget) {
   const Skeleton s = straight_chain(10, 0.1F);
-  const std::vector<int> chain = all_joints(s);
+  const std::vector<int> joints = all_joints(s);
+  const IkChain chain{joints};
   Pcg32 rng(5);
   for (int i = 0; i < 100; ++i) {
     Pose pose = s.rest_pose();
@@ -104,7 +121,8 @@ TEST(IkFabrikAristidou2011, LaysTheChainStraightTowardsAnUnreachableTarget) {
 
 TEST(IkCcdWang1991, StretchesTowardsAnUnreachableTargetAndSaysItDidNotReach) {
   const Skeleton s = straight_chain(10, 0.1F);
-  const std::vector<int> chain = all_joints(s);
+  const std::vector<int> joints = all_joints(s);
+  const IkChain chain{joints};
   Pose pose = s.rest_pose();
   std::vector<glm::mat4> model(s.joint_count());
   local_to_model(s, pose, model);
@@ -120,12 +138,14 @@ TEST(IkCcdWang1991, StretchesTowardsAnUnreachableTargetAndSaysItDidNotReach) {
 TEST(IkChain, NamesWhatIsWrongWithAChain) {
   const Skeleton s = straight_chain(4, 0.1F);
   const std::vector<int> skip = {0, 2};
-  EXPECT_EQ(validate_chain(s, skip).error().message, "chain[1]: joint 2's parent is not chain[0] (joint 0)");
+  EXPECT_EQ(validate_chain(s, IkChain{skip}).error().message, "chain[1]: joint 2's parent is not chain[0] (joint 0)");
   const std::vector<int> out = {0, 7};
-  EXPECT_EQ(validate_chain(s, out).error().message, "chain[1]: joint 7 is out of range (the skeleton has 4)");
+  EXPECT_EQ(validate_chain(s, IkChain{out}).error().message, "chain[1]: joint 7 is out of range (the skeleton has 4)");
   const std::vector<int> one = {0};
-  EXPECT_EQ(validate_chain(s, one).error().message, "chain: expected at least two joints, found 1");
+  EXPECT_EQ(validate_chain(s, IkChain{one}).error().message, "chain: expected at least two joints, found 1");
 }
+
+constexpr std::array<int, 3> kLeg = {0, 1, 2};
 
 // A leg: hip at the origin, knee 0.45 m below, ankle 0.4 m below that, bent a little forward.
 Skeleton leg() {
@@ -157,7 +177,7 @@ TEST(IkTwoBone, ReachesEveryReachableTargetTo1e6WithTheKneeTowardsThePole) {
     glm::vec3 target = random_in_ball(rng, 0.85F);
     const float d = glm::length(target);
     if (d < 0.06F || d > 0.849F) continue;  // within [|a - b|, a + b] with room for float
-    const IkResult r = solve_two_bone(s, 0, 1, 2, target, settings, pose, model);
+    const IkResult r = solve_two_bone(s, IkChain{kLeg}, target, settings, pose, model);
     ASSERT_TRUE(r.reached) << "target " << i << " at " << d << " m: error " << r.error;
     ASSERT_LT(r.error, 1e-6F);
     // The knee lies on the pole's side of the hip-target line.
@@ -199,7 +219,7 @@ TEST(IkTwoBone, SoftensContinuouslyNearFullReach) {
     std::vector<glm::mat4> model(3);
     local_to_model(sk, pose, model);
     const glm::vec3 target = glm::normalize(glm::vec3(0.3F, -1.0F, 0.2F)) * d;
-    const IkResult r = solve_two_bone(sk, 0, 1, 2, target, settings, pose, model);
+    const IkResult r = solve_two_bone(sk, IkChain{kLeg}, target, settings, pose, model);
     const glm::vec3 ankle(model[2][3]);
     EXPECT_NEAR(glm::length(ankle), soft_reach(d, 0.85F, soften), 2e-5F);
     EXPECT_EQ(r.reached, d <= soften * 0.85F || r.error <= settings.tolerance);
@@ -208,6 +228,274 @@ TEST(IkTwoBone, SoftensContinuouslyNearFullReach) {
     }
     last = ankle;
   }
+}
+
+// Random limits of every kind on a 6-joint chain bent at rest (so that no joint starts at a limit's
+// edge by accident): hinges about random axes with random ranges, elliptical ball cones with twist
+// ranges, stiffness on some.
+struct LimitedChain {
+  Skeleton skeleton;
+  std::vector<int> joints;
+  std::vector<JointLimit> limits;
+};
+
+LimitedChain random_limited_chain(Pcg32& rng) {
+  LimitedChain c;
+  RawSkeleton raw;
+  for (int i = 0; i < 6; ++i) {
+    RawJoint j;
+    j.name = "j";
+    j.name += std::to_string(i);
+    j.parent = i - 1;
+    j.rest.translation = i == 0 ? glm::vec3(0.0F) : glm::vec3(0.0F, 0.15F, 0.0F);
+    j.rest.rotation = glm::angleAxis(uf(rng, -0.3F, 0.3F), glm::normalize(glm::vec3(uf(rng, -1, 1), uf(rng, -1, 1), 1.0F)));
+    raw.joints.push_back(j);
+    c.joints.push_back(i);
+    JointLimit l;
+    switch (rng.next_u32() % 3) {
+      case 0: break;
+      case 1: {
+        l.kind = JointLimit::Kind::Hinge;
+        l.axis = glm::normalize(glm::vec3(uf(rng, -1, 1), uf(rng, -0.2F, 0.2F), uf(rng, -1, 1)));
+        l.min = uf(rng, -2.0F, 0.0F);
+        l.max = uf(rng, 0.0F, 2.0F);
+        break;
+      }
+      default: {
+        l.kind = JointLimit::Kind::Ball;
+        l.axis = glm::vec3(0.0F, 1.0F, 0.0F);
+        l.up = glm::vec3(1.0F, 0.0F, 0.0F);
+        l.swing = glm::vec2(uf(rng, 0.1F, 1.2F), uf(rng, 0.1F, 1.2F));
+        l.twist_min = uf(rng, -1.0F, 0.0F);
+        l.twist_max = uf(rng, 0.0F, 1.0F);
+      }
+    }
+    if (rng.uniform_float() < 0.3F) l.stiffness = uf(rng, 0.0F, 0.8F);
+    c.limits.push_back(l);
+  }
+  c.skeleton = Skeleton::build(raw).value();
+  return c;
+}
+
+TEST(IkLimits, NoSolverEverLeavesAJointLimit) {
+  const std::pair<Solver, const char*> solvers[] = {{&solve_ccd_wang1991, "CCD"},
+                                                    {&solve_fabrik_aristidou2011, "FABRIK"},
+                                                    {&solve_jacobian_transpose_wolovich1984, "Jacobian transpose"},
+                                                    {&solve_dls_wampler1986, "DLS"},
+                                                    {&solve_sdls_buss2005, "SDLS"}};
+  Pcg32 rng(1986);
+  float worst = 0.0F;
+  int reached = 0, solves = 0;
+  for (int c = 0; c < 40; ++c) {
+    const LimitedChain lc = random_limited_chain(rng);
+    const IkChain chain(lc.joints, lc.limits);
+    ASSERT_TRUE(validate_chain(lc.skeleton, chain));
+    std::vector<glm::mat4> model(6), check(6);
+    for (int t = 0; t < 25; ++t) {
+      const glm::vec3 target = random_in_ball(rng, 0.8F);
+      const bool orient = t % 5 == 0;
+      const IkGoal goal = orient ? IkGoal(target, glm::normalize(glm::quat(uf(rng, -1, 1), uf(rng, -1, 1), uf(rng, -1, 1), 1.0F)))
+                                 : IkGoal(target);
+      for (const auto& [solve, name] : solvers) {
+        Pose pose = lc.skeleton.rest_pose();
+        local_to_model(lc.skeleton, pose, model);
+        IkSettings settings;
+        const IkResult r = solve(lc.skeleton, chain, goal, settings, pose, model);
+        for (std::size_t j = 0; j < 6; ++j) {
+          const float excess = limit_excess(lc.limits[j], lc.skeleton.rest_pose().rotation[j], pose.rotation[j]);
+          worst = std::max(worst, excess);
+          ASSERT_LE(excess, 1e-4F) << name << ": chain " << c << " target " << t << " joint " << j;
+        }
+        // Still truthful.
+        local_to_model(lc.skeleton, pose, check);
+        ASSERT_NEAR(r.error, glm::length(glm::vec3(check[5][3]) - target), 1e-5F) << name;
+        ASSERT_EQ(r.reached, r.error <= settings.tolerance && r.angular_error <= settings.angular_tolerance) << name;
+        reached += r.reached ? 1 : 0;
+        ++solves;
+      }
+    }
+  }
+  std::printf("limits: worst excess %.2e rad; %d of %d limited solves reached\n", worst, reached, solves);
+  EXPECT_GT(reached, solves / 10);  // limited chains still reach a fair share of the targets
+}
+
+TEST(IkLimits, TwoBoneClampsTheKneeAndSaysItDidNotReach) {
+  const Skeleton s = leg();
+  // The knee may bend only 0.5 rad either way of its rest about x; a target that needs more is missed.
+  std::array<JointLimit, 3> limits{};
+  limits[1].kind = JointLimit::Kind::Hinge;
+  limits[1].axis = glm::vec3(1.0F, 0.0F, 0.0F);
+  limits[1].min = -0.5F;
+  limits[1].max = 0.5F;
+  const IkChain chain(kLeg, limits);
+  ASSERT_TRUE(validate_chain(s, chain));
+  Pose pose = s.rest_pose();
+  std::vector<glm::mat4> model(3);
+  local_to_model(s, pose, model);
+  const IkResult r = solve_two_bone(s, chain, glm::vec3(0.0F, -0.2F, 0.1F), TwoBoneSettings{}, pose, model);
+  EXPECT_FALSE(r.reached);
+  EXPECT_GT(r.error, 0.1F);
+  EXPECT_LE(limit_excess(limits[1], s.rest_pose().rotation[1], pose.rotation[1]), 1e-5F);
+}
+
+TEST(JointLimit, SwingTimesTwistIsTheRotationAndTheTwistTurnsAboutTheAxis) {
+  Pcg32 rng(7);
+  for (int i = 0; i < 1000; ++i) {
+    const glm::quat q = glm::normalize(glm::quat(uf(rng, -1, 1), uf(rng, -1, 1), uf(rng, -1, 1), uf(rng, -1, 1)));
+    const glm::vec3 axis = glm::normalize(glm::vec3(uf(rng, -1, 1), uf(rng, -1, 1), uf(rng, -1, 1)));
+    const SwingTwist st = swing_twist(q, axis);
+    EXPECT_LT(angle_between(st.swing * st.twist, q), 1e-5F);
+    // The swing moves the axis as q does; the twist leaves it where it is.
+    EXPECT_LT(glm::length(st.swing * axis - q * axis), 1e-5F);
+    EXPECT_LT(glm::length(st.twist * axis - axis), 1e-5F);
+    EXPECT_NEAR(std::abs(glm::dot(glm::vec3(st.swing.x, st.swing.y, st.swing.z), axis)), 0.0F, 1e-5F);
+    EXPECT_LT(angle_between(glm::angleAxis(st.twist_angle, axis), st.twist), 1e-5F);
+  }
+}
+
+TEST(JointLimit, ClampsToTheHingeRangeTheEllipseAndTheTwistRange) {
+  const glm::quat rest(1.0F, 0.0F, 0.0F, 0.0F);
+  JointLimit hinge;
+  hinge.kind = JointLimit::Kind::Hinge;
+  hinge.axis = glm::vec3(0.0F, 0.0F, 1.0F);
+  hinge.min = -0.5F;
+  hinge.max = 1.0F;
+  // Inside: unchanged. Past max: max. A swing off the axis is dropped.
+  EXPECT_LT(angle_between(clamp_to_limit(hinge, rest, glm::angleAxis(0.7F, glm::vec3(0, 0, 1))), glm::angleAxis(0.7F, glm::vec3(0, 0, 1))), 1e-6F);
+  EXPECT_LT(angle_between(clamp_to_limit(hinge, rest, glm::angleAxis(1.4F, glm::vec3(0, 0, 1))), glm::angleAxis(1.0F, glm::vec3(0, 0, 1))), 1e-6F);
+  EXPECT_NEAR(limit_excess(hinge, rest, glm::angleAxis(1.4F, glm::vec3(0, 0, 1))), 0.4F, 1e-5F);
+  EXPECT_NEAR(limit_excess(hinge, rest, glm::angleAxis(0.3F, glm::vec3(1, 0, 0))), 0.3F, 1e-5F);
+  // Past the far side of the circle (-3 rad is nearer -0.5 than 1.0 going round): the nearer end.
+  EXPECT_LT(angle_between(clamp_to_limit(hinge, rest, glm::angleAxis(-2.0F, glm::vec3(0, 0, 1))), glm::angleAxis(-0.5F, glm::vec3(0, 0, 1))), 1e-6F);
+  EXPECT_LT(angle_between(clamp_to_limit(hinge, rest, glm::angleAxis(2.5F, glm::vec3(0, 0, 1))), glm::angleAxis(1.0F, glm::vec3(0, 0, 1))), 1e-6F);
+  // An elliptical cone about y: 0.4 rad about x (up), 0.8 about z (axis x up = y x x = -z).
+  JointLimit ball;
+  ball.kind = JointLimit::Kind::Ball;
+  ball.axis = glm::vec3(0.0F, 1.0F, 0.0F);
+  ball.up = glm::vec3(1.0F, 0.0F, 0.0F);
+  ball.swing = glm::vec2(0.4F, 0.8F);
+  ball.twist_min = -0.2F;
+  ball.twist_max = 0.3F;
+  EXPECT_LT(limit_excess(ball, rest, glm::angleAxis(0.39F, glm::vec3(1, 0, 0))), 1e-6F);
+  EXPECT_NEAR(limit_excess(ball, rest, glm::angleAxis(0.5F, glm::vec3(1, 0, 0))), 0.1F, 1e-5F);
+  EXPECT_LT(limit_excess(ball, rest, glm::angleAxis(0.79F, glm::vec3(0, 0, 1))), 1e-6F);
+  EXPECT_NEAR(limit_excess(ball, rest, glm::angleAxis(0.9F, glm::vec3(0, 0, 1))), 0.1F, 1e-5F);
+  // Half way between the axes the ellipse's edge is at 1 / sqrt(1/0.4^2 + 1/0.8^2) * sqrt(2) per axis.
+  const float edge = std::sqrt(2.0F) / std::sqrt(1.0F / 0.16F + 1.0F / 0.64F);
+  const glm::vec3 diagonal = glm::normalize(glm::vec3(1, 0, 1));
+  EXPECT_NEAR(limit_excess(ball, rest, glm::angleAxis(edge + 0.05F, diagonal)), 0.05F, 1e-4F);
+  EXPECT_LT(limit_excess(ball, rest, glm::angleAxis(edge - 0.01F, diagonal)), 1e-6F);
+  // The twist about y within [-0.2, 0.3].
+  EXPECT_NEAR(limit_excess(ball, rest, glm::angleAxis(0.5F, glm::vec3(0, 1, 0))), 0.2F, 1e-5F);
+  EXPECT_LT(angle_between(clamp_to_limit(ball, rest, glm::angleAxis(-0.6F, glm::vec3(0, 1, 0))), glm::angleAxis(-0.2F, glm::vec3(0, 1, 0))), 1e-6F);
+  // Relative to the rest rotation: a joint at rest is inside whatever its rest is.
+  const glm::quat bent = glm::angleAxis(1.3F, glm::vec3(0, 0, 1));
+  EXPECT_LT(limit_excess(ball, bent, bent), 1e-6F);
+}
+
+TEST(JointLimit, NamesTheFieldThatIsWrong) {
+  JointLimit l;
+  l.kind = JointLimit::Kind::Hinge;
+  l.min = 1.0F;
+  l.max = 0.5F;
+  EXPECT_EQ(validate(l).error().message, "min: 1.000000 is above max 0.500000");
+  l.kind = JointLimit::Kind::Ball;
+  l.twist_min = 0.4F;
+  l.twist_max = 0.1F;
+  EXPECT_EQ(validate(l).error().message, "twist_min: 0.400000 is above twist_max 0.100000");
+  l.twist_min = 0.0F;
+  l.up = l.axis;
+  EXPECT_EQ(validate(l).error().message, "up: expected a finite direction not along the axis");
+  l.up = glm::vec3(1, 0, 0);
+  l.swing.y = std::nanf("");
+  EXPECT_EQ(validate(l).error().message, "swing[1]: expected a half angle from 0 to pi (radians)");
+  l.swing.y = 0.5F;
+  l.stiffness = 2.0F;
+  EXPECT_EQ(validate(l).error().message, "stiffness: expected a number from 0 to 1");
+  // In a chain the error says which joint.
+  const Skeleton s = straight_chain(3, 0.1F);
+  const std::vector<int> joints = all_joints(s);
+  std::vector<JointLimit> limits(3);
+  limits[2] = l;
+  EXPECT_EQ(validate_chain(s, IkChain(joints, limits)).error().message, "limits[2]: stiffness: expected a number from 0 to 1");
+  limits.pop_back();
+  EXPECT_EQ(validate_chain(s, IkChain(joints, limits)).error().message, "limits: expected one per joint (3), found 2");
+}
+
+// A goal made from a random pose of the chain itself: always reachable, position and orientation.
+TEST(IkOrientation, JacobianSolversReachPositionAndOrientationTogether) {
+  const Skeleton s = straight_chain(8, 0.1F);
+  const std::vector<int> joints = all_joints(s);
+  const IkChain chain{joints};
+  Pcg32 rng(2005);
+  std::vector<glm::mat4> model(8);
+  int dls = 0, sdls = 0;
+  for (int i = 0; i < 300; ++i) {
+    Pose wanted = s.rest_pose();
+    for (auto& q : wanted.rotation) q = glm::angleAxis(uf(rng, 0.0F, 0.6F), glm::normalize(glm::vec3(uf(rng, -1, 1), uf(rng, -1, 1), uf(rng, -1, 1))));
+    local_to_model(s, wanted, model);
+    const IkGoal goal(glm::vec3(model[7][3]), model_rotation(model, 7));
+    for (Solver solve : {Solver(&solve_dls_wampler1986), Solver(&solve_sdls_buss2005)}) {
+      Pose pose = s.rest_pose();
+      local_to_model(s, pose, model);
+      const IkResult r = solve(s, chain, goal, IkSettings{}, pose, model);
+      ASSERT_NEAR(r.angular_error, angle_between(model_rotation(model, 7), *goal.orientation), 1e-5F);
+      (solve == Solver(&solve_dls_wampler1986) ? dls : sdls) += r.reached ? 1 : 0;
+    }
+    // The position solvers give the effector joint the orientation itself (it is free here).
+    Pose pose = s.rest_pose();
+    local_to_model(s, pose, model);
+    const IkResult f = solve_fabrik_aristidou2011(s, chain, goal, IkSettings{}, pose, model);
+    ASSERT_LT(f.angular_error, 1e-5F);
+  }
+  std::printf("orientation goals reached: DLS %d, SDLS %d of 300\n", dls, sdls);
+  EXPECT_GT(dls, 270);
+  EXPECT_GT(sdls, 270);
+}
+
+// A Y: a trunk of three joints, then two branches of three; each tip has its own goal, both made from
+// one random pose (so both can be met at once).
+TEST(IkEffectors, TwoBranchesOfATreeReachTheirGoalsTogether) {
+  RawSkeleton raw;
+  const auto add = [&](const char* name, int parent, glm::vec3 t) {
+    RawJoint j;
+    j.name = name;
+    j.parent = parent;
+    j.rest.translation = t;
+    raw.joints.push_back(j);
+  };
+  add("root", -1, glm::vec3(0.0F));
+  add("trunk1", 0, glm::vec3(0, 0.2F, 0));
+  add("fork", 1, glm::vec3(0, 0.2F, 0));
+  add("left1", 2, glm::vec3(-0.1F, 0.15F, 0));
+  add("left2", 3, glm::vec3(0, 0.15F, 0));
+  add("left_tip", 4, glm::vec3(0, 0.15F, 0));
+  add("right1", 2, glm::vec3(0.1F, 0.15F, 0));
+  add("right2", 6, glm::vec3(0, 0.15F, 0));
+  add("right_tip", 7, glm::vec3(0, 0.15F, 0));
+  const Skeleton s = Skeleton::build(raw).value();
+  const std::vector<int> left = {0, 1, 2, 3, 4, 5}, right = {0, 1, 2, 6, 7, 8};
+  Pcg32 rng(11);
+  std::vector<glm::mat4> model(9), check(9);
+  int both = 0;
+  for (int i = 0; i < 200; ++i) {
+    Pose wanted = s.rest_pose();
+    for (auto& q : wanted.rotation) q = glm::angleAxis(uf(rng, 0.0F, 0.5F), glm::normalize(glm::vec3(uf(rng, -1, 1), uf(rng, -1, 1), uf(rng, -1, 1))));
+    local_to_model(s, wanted, model);
+    const std::array<IkEffector, 2> effectors = {IkEffector{IkChain(left), IkGoal(glm::vec3(model[5][3])), 1.0F},
+                                                 IkEffector{IkChain(right), IkGoal(glm::vec3(model[8][3])), 1.0F}};
+    Pose pose = s.rest_pose();
+    local_to_model(s, pose, model);
+    const IkResult r = solve_sdls_buss2005(s, effectors, IkSettings{}, pose, model);
+    local_to_model(s, pose, check);
+    const float worst = std::max(glm::length(glm::vec3(check[5][3]) - effectors[0].goal.position),
+                                 glm::length(glm::vec3(check[8][3]) - effectors[1].goal.position));
+    ASSERT_NEAR(r.error, worst, 1e-5F);  // the larger of the two errors
+    both += r.reached ? 1 : 0;
+    // The shared trunk serves both: solving for the left tip alone would move the right one away.
+  }
+  std::printf("two effectors: both reached in %d of 200\n", both);
+  EXPECT_GT(both, 180);
 }
 
 }  // namespace

@@ -7,15 +7,18 @@
 // root, keeping every bone's length); an unreachable target lays the chain out straight towards it.
 // The positions are then turned back into rotations, joint by joint from the root, each by the
 // shortest rotation that points its bone at its new child position (so each joint keeps its twist).
+// Joint limits: the limited rotations are taken after every iteration and the next iteration starts
+// from the positions they give (rather than the paper's projection onto cones in position space,
+// which knows only ball joints); an orientation goal is given to the effector joint last.
 #include <span>
 
 #include "kinema/skeleton/ik.h"
 
 namespace kinema::skeleton {
 
-/// Solves `chain` (root to effector, validate_chain()) towards `target` (model space, metres).
-/// `model` must hold the pose's current model matrices; both are updated.
-IkResult solve_fabrik_aristidou2011(const Skeleton& skeleton, std::span<const int> chain, const glm::vec3& target,
-                                    const IkSettings& settings, Pose& pose, std::span<glm::mat4> model) noexcept;
+/// Solves `chain` (validate_chain()) towards `goal` (model space, metres). `model` must hold the
+/// pose's current model matrices; both are updated.
+IkResult solve_fabrik_aristidou2011(const Skeleton& skeleton, const IkChain& chain, const IkGoal& goal, const IkSettings& settings, Pose& pose,
+                                    std::span<glm::mat4> model) noexcept;
 
 }  // namespace kinema::skeleton

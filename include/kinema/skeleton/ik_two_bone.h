@@ -18,13 +18,15 @@ struct TwoBoneSettings {
   float twist = 0.0F;                ///< Radians about the start-target axis, after the pole.
   float soften = 1.0F;               ///< 1: no softening; s < 1: softening starts at s x full reach.
   float tolerance = 1e-6F;           ///< Metres, for `reached`.
+  float angular_tolerance = 1e-3F;   ///< Radians, for goals with an orientation.
 };
 
-/// Turns joints start, mid and end (each the parent of the next, validate_chain()) so that end
-/// reaches `target` (model space). `model` must hold the pose's current model matrices; both are
-/// updated. `iterations` is always 1.
-IkResult solve_two_bone(const Skeleton& skeleton, int start, int mid, int end, const glm::vec3& target, const TwoBoneSettings& settings,
-                        Pose& pose, std::span<glm::mat4> model) noexcept;
+/// Turns the chain's three joints start, mid and end (validate_chain()) so that end reaches the goal
+/// (model space); then each limit's stiffness keeps that part of the joint's old rotation, the limits
+/// clamp, and an orientation goal is given to the end joint. `model` must hold the pose's current
+/// model matrices; both are updated. `iterations` is always 1.
+IkResult solve_two_bone(const Skeleton& skeleton, const IkChain& chain, const IkGoal& goal, const TwoBoneSettings& settings, Pose& pose,
+                        std::span<glm::mat4> model) noexcept;
 
 /// The distance soft IK aims for when the target is `distance` from the start of a limb that
 /// reaches `reach`: the distance itself up to soften x reach, then rising smoothly (continuous, with
