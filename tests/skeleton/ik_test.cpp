@@ -10,10 +10,12 @@
 #include <gtest/gtest.h>
 
 #include "kinema/core/random.h"
+#include "kinema/skeleton/ik_aim.h"
 #include "kinema/skeleton/ik_ccd_wang1991.h"
 #include "kinema/skeleton/ik_dls_wampler1986.h"
 #include "kinema/skeleton/ik_fabrik_aristidou2011.h"
 #include "kinema/skeleton/ik_jacobian_transpose_wolovich1984.h"
+#include "kinema/skeleton/ik_recipes.h"
 #include "kinema/skeleton/ik_sdls_buss2005.h"
 #include "kinema/skeleton/ik_two_bone.h"
 #include "kinema/skeleton/pose.h"
@@ -496,6 +498,112 @@ TEST(IkEffectors, TwoBranchesOfATreeReachTheirGoalsTogether) {
   }
   std::printf("two effectors: both reached in %d of 200\n", both);
   EXPECT_GT(both, 180);
+}
+
+// A spine of three joints and a head, the eyes 0.1 m ahead of the head joint (+z), looking along +z.
+TEST(IkAim, TheHeadLooksAtTheTargetWithTheTurnSpreadOverTheSpine) {
+  const Skeleton s = straight_chain(4, 0.15F);
+  const std::vector<int> joints = all_joints(s);
+  const std::array<float, 4> weights = {0.2F, 0.3F, 0.5F, 1.0F};
+  AimSettings settings;
+  settings.offset = glm::vec3(0.0F, 0.05F, 0.1F);
+  settings.weights = weights;
+  Pcg32 rng(3);
+  std::vector<glm::mat4> model(4);
+  for (int i = 0; i < 500; ++i) {
+    // Somewhere in front, 0.5 to 3 m away.
+    const glm::vec3 target(uf(rng, -2, 2), uf(rng, -1, 2), uf(rng, 0.5F, 3));
+    Pose pose = s.rest_pose();
+    local_to_model(s, pose, model);
+    const IkResult r = solve_aim(s, IkChain{joints}, target, settings, pose, model);
+    ASSERT_TRUE(r.reached) << "target " << i << ": " << r.angular_error << " rad off";
+    // Measured again: the eyes' forward axis points at the target.
+    const glm::vec3 eyes(model[3] * glm::vec4(settings.offset, 1.0F));
+    const glm::vec3 forward = model_rotation(model, 3) * settings.forward;
+    ASSERT_GT(glm::dot(glm::normalize(target - eyes), forward), std::cos(1e-3F));
+    // Up leans towards the pole (+y): never upside down.
+    ASSERT_GT(glm::dot(model_rotation(model, 3) * settings.up, settings.pole), 0.0F);
+    // The spine's first joint took about a fifth of the turn: more than nothing, well short of all of it.
+    const float whole = angle_between(glm::quat(1, 0, 0, 0), rotation_between(glm::vec3(0, 0, 1), target - glm::vec3(0, 0.5F, 0.1F)));
+    if (whole > 0.3F) {
+      const float first = angle_between(glm::quat(1, 0, 0, 0), pose.rotation[0]);
+      ASSERT_GT(first, 0.1F * whole) << "target " << i;
+      ASSERT_LT(first, 0.35F * whole) << "target " << i;
+    }
+  }
+}
+
+TEST(IkAim, ALimitedNeckStopsShortAndSaysSo) {
+  const Skeleton s = straight_chain(2, 0.15F);
+  const std::vector<int> joints = all_joints(s);
+  std::array<JointLimit, 2> limits{};
+  limits[1].kind = JointLimit::Kind::Hinge;  // the head turns left and right only, 1 rad either way
+  limits[1].axis = glm::vec3(0.0F, 1.0F, 0.0F);
+  limits[1].min = -1.0F;
+  limits[1].max = 1.0F;
+  std::vector<glm::mat4> model(2);
+  Pose pose = s.rest_pose();
+  local_to_model(s, pose, model);
+  const IkResult r = solve_aim(s, IkChain(joints, limits), glm::vec3(-3.0F, 0.15F, -1.0F), AimSettings{}, pose, model);
+  EXPECT_FALSE(r.reached);
+  EXPECT_NEAR(r.angular_error, std::atan2(3.0F, -1.0F) - 1.0F, 1e-4F);  // as far round as the limit lets it
+  EXPECT_LE(limit_excess(limits[1], s.rest_pose().rotation[1], pose.rotation[1]), 1e-5F);
+}
+
+// A pelvis 0.9 m up and two legs (hip, knee bent a little, ankle) standing on y = 0.
+Skeleton legs() {
+  RawSkeleton raw;
+  const auto add = [&](const char* name, int parent, glm::vec3 t, glm::quat q = glm::quat(1, 0, 0, 0)) {
+    RawJoint j;
+    j.name = name;
+    j.parent = parent;
+    j.rest.translation = t;
+    j.rest.rotation = q;
+    raw.joints.push_back(j);
+  };
+  add("pelvis", -1, glm::vec3(0, 0.9F, 0));
+  add("hip_l", 0, glm::vec3(-0.1F, 0, 0), glm::angleAxis(-0.1F, glm::vec3(1, 0, 0)));
+  add("knee_l", 1, glm::vec3(0, -0.45F, 0), glm::angleAxis(0.2F, glm::vec3(1, 0, 0)));
+  add("ankle_l", 2, glm::vec3(0, -0.4F, 0), glm::angleAxis(-0.1F, glm::vec3(1, 0, 0)));
+  add("hip_r", 0, glm::vec3(0.1F, 0, 0), glm::angleAxis(-0.1F, glm::vec3(1, 0, 0)));
+  add("knee_r", 4, glm::vec3(0, -0.45F, 0), glm::angleAxis(0.2F, glm::vec3(1, 0, 0)));
+  add("ankle_r", 5, glm::vec3(0, -0.4F, 0), glm::angleAxis(-0.1F, glm::vec3(1, 0, 0)));
+  return Skeleton::build(raw).value();
+}
+
+TEST(IkRecipes, FeetStayOnASlopeAndOnAStep) {
+  const Skeleton s = legs();
+  const std::array<std::array<int, 3>, 2> leg_joints = {{{1, 2, 3}, {4, 5, 6}}};
+  FootPlanting planting;
+  planting.pelvis = 0;
+  planting.legs = leg_joints;
+  // A slope down to the left, 0.1 m per metre, 5 cm below y = 0 at x = 0.
+  const GroundProbe slope = [](float x, float) { return GroundHit{0.1F * x - 0.05F, glm::normalize(glm::vec3(-0.1F, 1.0F, 0.0F))}; };
+  std::vector<glm::mat4> before(7), model(7);
+  Pose pose = s.rest_pose();
+  local_to_model(s, pose, before);
+  model = before;
+  const IkResult r = plant_feet(s, planting, slope, pose, model);
+  EXPECT_TRUE(r.reached) << r.error;
+  for (int a : {3, 6}) {
+    const glm::vec3 was(before[static_cast<std::size_t>(a)][3]), now(model[static_cast<std::size_t>(a)][3]);
+    EXPECT_NEAR(now.y, was.y + 0.1F * was.x - 0.05F, 1e-4F) << "ankle " << a;  // its height above the ground kept
+    EXPECT_NEAR(now.x, was.x, 1e-4F);
+    EXPECT_NEAR(now.z, was.z, 1e-4F);
+    // The foot keeps its animated orientation, tilted onto the slope.
+    const glm::quat tilt = rotation_between(glm::vec3(0, 1, 0), glm::vec3(-0.1F, 1.0F, 0.0F));
+    EXPECT_LT(angle_between(model_rotation(model, a), tilt * model_rotation(before, a)), 1e-4F);
+  }
+  // The pelvis went down by the lower foot's drop (0.06 m at x = -0.1).
+  EXPECT_NEAR(model[0][3].y, 0.9F - 0.06F, 1e-5F);
+  // A 10 cm step under the left foot only: the pelvis stays, the left knee bends up.
+  const GroundProbe step = [](float x, float) { return GroundHit{x < 0.0F ? 0.1F : 0.0F, glm::vec3(0, 1, 0)}; };
+  pose = s.rest_pose();
+  model = before;
+  EXPECT_TRUE(plant_feet(s, planting, step, pose, model).reached);
+  EXPECT_NEAR(model[0][3].y, 0.9F, 1e-6F);
+  EXPECT_NEAR(model[3][3].y, before[3][3].y + 0.1F, 1e-4F);
+  EXPECT_NEAR(model[6][3].y, before[6][3].y, 1e-4F);
 }
 
 }  // namespace
