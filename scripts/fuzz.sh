@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: MIT
 # SPDX-FileCopyrightText: Kinema contributors
 # Builds the libFuzzer targets (the sanitize preset: clang, ASan+UBSan) and runs them for SECONDS in all (default 30;
-# two thirds to the animation readers, a third to the particle and fluid scene, OBJ and PLY readers)
+# two thirds to the animation readers (clips, glTF, IK chains), a third to the particle and fluid scene, OBJ and PLY readers)
 # over seed corpora: the shipped clips, the shared glTF samples, the shipped scenes, the shipped PLY and a small OBJ
 # (copied into build/fuzz/ with the reader byte in front, never into the project).
 # Exits non-zero on a crash, leaving the crashing input in build/fuzz/.
@@ -20,6 +20,7 @@ seed() {  # seed KIND FILE: the file with the reader byte in front
   { printf "\\x$(printf %02x "$1")"; cat "$2"; } >"$corpus/$(basename "$2").$1"
 }
 for f in scenes/clips/*.json; do seed 0 "$f"; done
+for f in scenes/ik/*.json; do seed 3 "$f"; done
 shared=../shared/data/gltf
 if [ -d "$shared" ]; then
   # Self-contained .gltf seeds: the small sample files with their buffer inlined as a data URI.

@@ -96,4 +96,4 @@ kinema_add_test_suite(kinema_surface_tests
 kinema_add_test_suite(kinema_skeleton_tests
   SOURCES skeleton/ik_test.cpp skeleton/skeleton_test.cpp skeleton/skin_test.cpp
   DEPENDS kinema::skeleton)
-target_compile_definitions(kinema_skeleton_tests PRIVATE KINEMA_SHARED_DATA_DIR="${KINEMA_SHARED_DATA_DIR}")
+target_compile_definitions(kinema_skeleton_tests PRIVATE KINEMA_SHARED_DATA_DIR="${KINEMA_SHARED_DATA_DIR}" KINEMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

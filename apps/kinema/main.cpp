@@ -29,6 +29,8 @@ int main(int argc, char** argv) {
   CLI::App* mesh = kinema::cli::add_mesh_command(app, mesh_options);
   kinema::cli::PoseOptions pose_options;
   CLI::App* pose = kinema::cli::add_pose_command(app, pose_options);
+  kinema::cli::IkOptions ik_options;
+  CLI::App* ik = kinema::cli::add_ik_command(app, ik_options);
 
   try {
     app.parse(argc, argv);
@@ -51,5 +53,6 @@ int main(int argc, char** argv) {
   if (run->parsed()) return kinema::cli::run_run_command(run_options);
   if (mesh->parsed()) return kinema::cli::run_mesh_command(mesh_options);
   if (pose->parsed()) return kinema::cli::run_pose_command(pose_options);
+  if (ik->parsed()) return kinema::cli::run_ik_command(ik_options);
   return 2;
 }

@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <charconv>
 #include <cstdio>
 #include <cstdlib>
 
@@ -121,6 +122,14 @@ double for_output(double x) {
   std::snprintf(buf, sizeof buf, "%.15g", x);
   double y = std::strtod(buf, nullptr);
   return y == 0.0 ? 0.0 : y;  // no "-0"
+}
+
+double for_output(float x) {
+  // The shortest decimal that reads back as the same float: 2.1 for 2.1F, not 2.09999990463257.
+  char buf[32];
+  const auto end = std::to_chars(buf, buf + sizeof buf, x).ptr;
+  double y = std::strtod(std::string(buf, end).c_str(), nullptr);
+  return y == 0.0 ? 0.0 : y;
 }
 
 }  // namespace kinema::cli

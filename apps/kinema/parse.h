@@ -34,5 +34,7 @@ Result<std::vector<double>> sample_times(const std::string& at, double fps, doub
 /// A number written for people: at most 15 significant digits, so 140.352 prints as 140.352 and
 /// not as 140.35199999999998.
 double for_output(double x);
+/// A float written as the shortest decimal that reads back as the same float (2.1 for 2.1F).
+double for_output(float x);
 
 }  // namespace kinema::cli

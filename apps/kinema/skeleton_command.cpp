@@ -2,7 +2,9 @@
 // SPDX-FileCopyrightText: Kinema contributors
 #include "skeleton_command.h"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <iostream>
 #include <optional>
 
@@ -10,6 +12,13 @@
 
 #include "kinema/skeleton/clip_binding.h"
 #include "kinema/skeleton/gltf_character.h"
+#include "kinema/skeleton/ik_ccd_wang1991.h"
+#include "kinema/skeleton/ik_chain_file.h"
+#include "kinema/skeleton/ik_dls_wampler1986.h"
+#include "kinema/skeleton/ik_fabrik_aristidou2011.h"
+#include "kinema/skeleton/ik_jacobian_transpose_wolovich1984.h"
+#include "kinema/skeleton/ik_sdls_buss2005.h"
+#include "kinema/skeleton/ik_two_bone.h"
 #include "kinema/skeleton/pose.h"
 #include "parse.h"
 
@@ -32,9 +41,29 @@ three.js's AnimationAction plays) a time at or past the duration wraps to the st
 holds the last key. --method linear (three.js, glTF) or dual-quaternion (Kavan et al. 2007).
 Bad input prints an error naming the file and the accessor or field and exits with status 2.)";
 
-int error(const std::string& message) {
-  std::cerr << "kinema pose: " << message << "\n";
+int error(const std::string& message, const char* command = "pose") {
+  std::cerr << "kinema " << command << ": " << message << "\n";
   return 2;
+}
+
+constexpr const char* kIkHelp = R"(Solves a chain (a kinema-ik-chain JSON file, docs/schema/ik-chain.schema.json) from its rest pose
+towards --target x,y,z (model space, metres), and optionally --orientation x,y,z,w (the effector
+joint's model rotation, a quaternion), and prints
+  {"solver", "reached", "iterations", "error", "angular_error",
+   "joints": [{"name", "position": [x,y,z] (model space), "rotation": [x,y,z,w] (local)}]}
+reached is true exactly when error <= --tolerance (and angular_error <= 1e-3 rad with an
+orientation). Solvers: ccd (Wang and Chen 1991), fabrik (Aristidou and Lasenby 2011, the default),
+jacobian-transpose (Wolovich and Elliott 1984), dls (Wampler 1986), sdls (Buss and Kim 2005), two-bone
+(three joints only). Every solver keeps to the file's joint limits. A target out of reach is not an
+error: the chain stretches towards it and reached is false. Bad input (a malformed file, a limit with
+min above max, a non-finite target) prints an error naming the file and JSON path or the option and
+exits with status 2, printing nothing on stdout.)";
+
+Result<std::vector<double>> finite_numbers(const std::string& text, std::size_t count, const std::string& option, const char* shape) {
+  auto v = parse_number_list(text);
+  if (!v) return tl::unexpected(v.error().within(option));
+  if (v->size() != count) return fail(option + ": expected " + shape + ", found " + std::to_string(v->size()) + " numbers");
+  return v;
 }
 
 }  // namespace
@@ -50,6 +79,83 @@ CLI::App* add_pose_command(CLI::App& app, PoseOptions& o) {
   cmd->add_option("--method", o.method, "linear or dual-quaternion (default linear)");
   cmd->add_option("--loop", o.loop, "repeat (default) or clamp");
   return cmd;
+}
+
+CLI::App* add_ik_command(CLI::App& app, IkOptions& o) {
+  CLI::App* cmd = app.add_subcommand("ik", "Solve an IK chain file towards a target: reached, iterations, error and the joints as JSON");
+  cmd->footer(kIkHelp);
+  cmd->add_option("file", o.file, "a kinema-ik-chain .json file")->required();
+  cmd->add_option("--target", o.target, "x,y,z in model space (metres)")->required();
+  cmd->add_option("--orientation", o.orientation, "x,y,z,w: the effector joint's model rotation");
+  cmd->add_option("--solver", o.solver, "ccd, fabrik (default), jacobian-transpose, dls, sdls or two-bone");
+  cmd->add_option("--tolerance", o.tolerance, "metres (default 0.001)");
+  cmd->add_option("--max-iterations", o.max_iterations, "sweeps or steps at most (default 100)");
+  return cmd;
+}
+
+int run_ik_command(const IkOptions& o) {
+  const auto ik_error = [](const std::string& m) { return error(m, "ik"); };
+  using Solver = skeleton::IkResult (*)(const skeleton::Skeleton&, const skeleton::IkChain&, const skeleton::IkGoal&,
+                                        const skeleton::IkSettings&, skeleton::Pose&, std::span<glm::mat4>);
+  const std::pair<const char*, Solver> solvers[] = {{"ccd", &skeleton::solve_ccd_wang1991},
+                                                    {"fabrik", &skeleton::solve_fabrik_aristidou2011},
+                                                    {"jacobian-transpose", &skeleton::solve_jacobian_transpose_wolovich1984},
+                                                    {"dls", &skeleton::solve_dls_wampler1986},
+                                                    {"sdls", &skeleton::solve_sdls_buss2005},
+                                                    {"two-bone", nullptr}};
+  const auto* chosen = std::find_if(std::begin(solvers), std::end(solvers), [&](const auto& s) { return o.solver == s.first; });
+  if (chosen == std::end(solvers)) {
+    return ik_error("--solver: expected ccd, fabrik, jacobian-transpose, dls, sdls or two-bone, found \"" + o.solver + "\"");
+  }
+  if (!(o.tolerance > 0.0) || !std::isfinite(o.tolerance)) return ik_error("--tolerance: expected a positive number of metres");
+  if (o.max_iterations < 1 || o.max_iterations > 1'000'000) return ik_error("--max-iterations: expected a whole number from 1 to 1000000");
+  auto target = finite_numbers(o.target, 3, "--target", "x,y,z");
+  if (!target) return ik_error(target.error().message);
+  skeleton::IkGoal goal(glm::vec3((*target)[0], (*target)[1], (*target)[2]));
+  if (!o.orientation.empty()) {
+    auto q = finite_numbers(o.orientation, 4, "--orientation", "x,y,z,w");
+    if (!q) return ik_error(q.error().message);
+    const glm::quat rotation(static_cast<float>((*q)[3]), static_cast<float>((*q)[0]), static_cast<float>((*q)[1]), static_cast<float>((*q)[2]));
+    if (!(glm::length(rotation) > 1e-6F)) return ik_error("--orientation: expected a non-zero quaternion x,y,z,w");
+    goal.orientation = glm::normalize(rotation);
+  }
+  auto file = skeleton::read_ik_chain_file(o.file);
+  if (!file) return ik_error(file.error().message);
+  const skeleton::IkChain chain = file->chain();
+  if (auto ok = skeleton::validate_chain(file->skeleton, chain); !ok) return ik_error(o.file + ": " + ok.error().message);
+  if (chosen->second == nullptr && file->joints.size() != 3) {
+    return ik_error("--solver two-bone: " + o.file + " has " + std::to_string(file->joints.size()) + " joints; two-bone IK takes exactly 3");
+  }
+  skeleton::IkSettings settings;
+  settings.tolerance = static_cast<float>(o.tolerance);
+  settings.max_iterations = o.max_iterations;
+  skeleton::Pose pose = file->skeleton.rest_pose();
+  std::vector<glm::mat4> model(file->skeleton.joint_count());
+  skeleton::local_to_model(file->skeleton, pose, model);
+  skeleton::IkResult r;
+  if (chosen->second != nullptr) {
+    r = chosen->second(file->skeleton, chain, goal, settings, pose, model);
+  } else {
+    skeleton::TwoBoneSettings two;
+    two.tolerance = settings.tolerance;
+    r = skeleton::solve_two_bone(file->skeleton, chain, goal, two, pose, model);
+  }
+  json out;
+  out["solver"] = o.solver;
+  out["reached"] = r.reached;
+  out["iterations"] = r.iterations;
+  out["error"] = for_output(r.error);
+  out["angular_error"] = for_output(r.angular_error);
+  out["joints"] = json::array();
+  for (std::size_t j = 0; j < file->skeleton.joint_count(); ++j) {
+    const glm::vec4& p = model[j][3];
+    const glm::quat& q = pose.rotation[j];
+    out["joints"].push_back({{"name", file->skeleton.names()[j]},
+                             {"position", json::array({for_output(p.x), for_output(p.y), for_output(p.z)})},
+                             {"rotation", json::array({for_output(q.x), for_output(q.y), for_output(q.z), for_output(q.w)})}});
+  }
+  std::cout << out.dump() << "\n";
+  return 0;
 }
 
 int run_pose_command(const PoseOptions& o) {

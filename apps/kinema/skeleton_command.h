@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: Kinema contributors
 #pragma once
 // `kinema pose`: a glTF character's joints and skinned vertices at times.
+// `kinema ik`: one IK solve of a chain file towards a target.
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -21,5 +22,18 @@ struct PoseOptions {
 CLI::App* add_pose_command(CLI::App& app, PoseOptions& options);
 /// Prints the poses as JSON on stdout and returns 0, or an error on stderr and returns 2.
 int run_pose_command(const PoseOptions& options);
+
+struct IkOptions {
+  std::string file;         ///< a kinema-ik-chain JSON file
+  std::string target;       ///< "x,y,z"
+  std::string orientation;  ///< "x,y,z,w", optional
+  std::string solver = "fabrik";
+  double tolerance = 1e-3;
+  int max_iterations = 100;
+};
+
+CLI::App* add_ik_command(CLI::App& app, IkOptions& options);
+/// Prints the solve as JSON on stdout and returns 0 (reached or not), or an error on stderr and returns 2.
+int run_ik_command(const IkOptions& options);
 
 }  // namespace kinema::cli

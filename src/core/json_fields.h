@@ -8,6 +8,7 @@
 #include <cmath>
 #include <initializer_list>
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -22,6 +23,17 @@
 namespace kinema::json_fields {
 
 using nlohmann::json;
+
+/// The JSON of `text`, or an error giving the line and column where it stops being JSON.
+inline Result<json> parse(std::string_view text) {
+  try {
+    return json::parse(text);
+  } catch (const json::parse_error& e) {
+    std::string what = e.what();  // "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
+    const auto at = what.find("at line ");
+    return fail(at == std::string::npos ? "not valid JSON" : "not valid JSON " + what.substr(at));
+  }
+}
 
 inline std::string show(const json& j) {
   std::string s = j.dump();

@@ -83,4 +83,19 @@ void measure(const IkChain& chain, const IkGoal& goal, std::span<const glm::mat4
   result.reached = result.error <= settings.tolerance && result.angular_error <= settings.angular_tolerance;
 }
 
+void SavedRotations::save(std::span<const int> joints, const Pose& pose) {
+  saved_.clear();
+  for (const int j : joints) saved_.emplace_back(j, pose.rotation[static_cast<std::size_t>(j)]);
+}
+
+void SavedRotations::restore(const Skeleton& skeleton, Pose& pose, std::span<glm::mat4> model) const noexcept {
+  for (const auto& [j, q] : saved_) pose.rotation[static_cast<std::size_t>(j)] = q;
+  int covered_end = -1;
+  for (const auto& [j, q] : saved_) {
+    if (j < covered_end) continue;
+    local_to_model(skeleton, pose, j, model);
+    covered_end = skeleton.subtree_end(static_cast<std::size_t>(j));
+  }
+}
+
 }  // namespace kinema::skeleton

@@ -29,7 +29,7 @@ void cholesky_solve(std::vector<double>& a, std::vector<double>& b, std::size_t 
   }
 }
 
-void step(const detail::JacobianSystem& s, const IkSettings& settings, std::vector<double>& dtheta) {
+void dls_step(const detail::JacobianSystem& s, const IkSettings& settings, std::vector<double>& dtheta) {
   std::vector<double> y = s.e;
   detail::clamp_blocks(y, 0.2 * s.reach);
   std::vector<double> a;
@@ -46,13 +46,13 @@ void step(const detail::JacobianSystem& s, const IkSettings& settings, std::vect
 
 IkResult solve_dls_wampler1986(const Skeleton& skeleton, std::span<const IkEffector> effectors, const IkSettings& settings, Pose& pose,
                                std::span<glm::mat4> model) {
-  return detail::solve_jacobian(skeleton, effectors, settings, &step, pose, model);
+  return detail::solve_jacobian(skeleton, effectors, settings, &dls_step, pose, model);
 }
 
 IkResult solve_dls_wampler1986(const Skeleton& skeleton, const IkChain& chain, const IkGoal& goal, const IkSettings& settings, Pose& pose,
                                std::span<glm::mat4> model) {
   const IkEffector one{chain, goal, 1.0F};
-  return detail::solve_jacobian(skeleton, {&one, 1}, settings, &step, pose, model);
+  return detail::solve_jacobian(skeleton, {&one, 1}, settings, &dls_step, pose, model);
 }
 
 }  // namespace kinema::skeleton

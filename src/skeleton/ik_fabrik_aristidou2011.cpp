@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <vector>
 
 namespace kinema::skeleton {
@@ -24,16 +25,85 @@ void reach_once(glm::vec3* p, const float* d, std::size_t n, const glm::vec3& ro
 }
 
 // Positions to rotations, from the root out: each joint turned so that its bone points at its
-// child's new position (less its stiffness, within its limit), then the positions the pose really has.
+// child's new position, then the positions the pose really has.
 void to_rotations(const Skeleton& skeleton, const IkChain& chain, glm::vec3* p, Pose& pose, std::span<glm::mat4> model) noexcept {
   const std::size_t n = chain.joints.size();
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const auto j = static_cast<std::size_t>(chain.joints[i]);
     const glm::vec3 origin(model[j][3]);
     const glm::vec3 child(model[static_cast<std::size_t>(chain.joints[i + 1])][3]);
-    rotate_in_model_space(skeleton, chain.joints[i], rotation_between(child - origin, p[i + 1] - origin), pose, model, chain.limit(i));
+    rotate_in_model_space(skeleton, chain.joints[i], rotation_between(child - origin, p[i + 1] - origin), pose, model);
   }
   for (std::size_t i = 0; i < n; ++i) p[i] = glm::vec3(model[static_cast<std::size_t>(chain.joints[i])][3]);
+}
+
+constexpr float kHalfTurn = 3.14159265358979F;
+
+float signed_angle(const glm::vec3& u, const glm::vec3& v, const glm::vec3& axis) noexcept {
+  return std::atan2(glm::dot(glm::cross(u, v), axis), glm::dot(u, v));
+}
+
+glm::vec3 along(const glm::vec3& v, const glm::vec3& unit_axis) noexcept { return v - glm::dot(v, unit_axis) * unit_axis; }
+
+// The same within limits. A hinge turns only about its axis, by the angle that brings its bone
+// nearest the wanted direction; a joint whose child is a hinge first twists about its own bone so
+// that the child's hinge plane holds the grandchild's wanted position (choosing, of the two twists
+// that do, one that leaves the hinge's angle within its range). Stiffness and limits clamp each turn.
+void to_limited_rotations(const Skeleton& skeleton, const IkChain& chain, glm::vec3* p, Pose& pose, std::span<glm::mat4> model) noexcept {
+  const std::size_t n = chain.joints.size();
+  const auto at = [&](std::size_t i) { return glm::vec3(model[static_cast<std::size_t>(chain.joints[i])][3]); };
+  const auto hinge_axis = [&](std::size_t i) {
+    return glm::normalize(model_rotation(model, chain.joints[i]) * glm::normalize(chain.limits[i].axis));
+  };
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const JointLimit& limit = chain.limits[i];
+    const glm::vec3 origin = at(i), child = at(i + 1);
+    if (limit.kind == JointLimit::Kind::Hinge) {
+      const glm::vec3 axis = hinge_axis(i);
+      const float turn = signed_angle(along(child - origin, axis), along(p[i + 1] - origin, axis), axis);
+      rotate_in_model_space(skeleton, chain.joints[i], glm::angleAxis(turn, axis), pose, model, &limit);
+      continue;
+    }
+    rotate_in_model_space(skeleton, chain.joints[i], rotation_between(child - origin, p[i + 1] - origin), pose, model, &limit);
+    if (i + 2 >= n || chain.limits[i + 1].kind != JointLimit::Kind::Hinge) continue;
+    // The twist phi about the bone d that puts the child's hinge axis a(phi) perpendicular to w, the
+    // child's wanted bone: A cos(phi) + B sin(phi) + C = 0.
+    const glm::vec3 pivot = at(i + 1);
+    const glm::vec3 d = glm::normalize(pivot - at(i));
+    const glm::vec3 a = hinge_axis(i + 1), w = p[i + 2] - pivot, b = at(i + 2) - pivot;
+    const glm::vec3 a_par = glm::dot(a, d) * d, a_perp = a - a_par;
+    const float big_a = glm::dot(a_perp, w), big_b = glm::dot(glm::cross(d, a_perp), w), big_c = glm::dot(a_par, w);
+    const float r = std::sqrt(big_a * big_a + big_b * big_b);
+    if (!(r > 1e-9F)) continue;
+    const float base = std::atan2(big_b, big_a);
+    float candidates[2];
+    int count = 0;
+    if (std::abs(big_c) <= r) {
+      const float spread = std::acos(std::clamp(-big_c / r, -1.0F, 1.0F));
+      candidates[count++] = wrap_angle(base + spread);
+      candidates[count++] = wrap_angle(base - spread);
+    } else {
+      candidates[count++] = wrap_angle(base + (big_c > 0.0F ? kHalfTurn : 0.0F));  // as near perpendicular as it gets
+    }
+    // The child's hinge angle now, and what each twist would ask of it.
+    const JointLimit& hinge = chain.limits[i + 1];
+    const auto cj = static_cast<std::size_t>(chain.joints[i + 1]);
+    const float now = swing_twist(glm::conjugate(skeleton.rest_pose().rotation[cj]) * pose.rotation[cj], glm::normalize(hinge.axis)).twist_angle;
+    float best = 0.0F, best_score = 1e30F;
+    for (int c = 0; c < count; ++c) {
+      const glm::quat q = glm::angleAxis(candidates[c], d);
+      const glm::vec3 a2 = q * a;
+      const float needed = wrap_angle(now + signed_angle(along(q * b, a2), along(w, a2), a2));
+      const bool inside = needed >= hinge.min && needed <= hinge.max;
+      const float score = std::abs(candidates[c]) + (inside ? 0.0F : 10.0F);
+      if (score < best_score) {
+        best_score = score;
+        best = candidates[c];
+      }
+    }
+    rotate_in_model_space(skeleton, chain.joints[i], glm::angleAxis(best, d), pose, model, &limit);
+  }
+  for (std::size_t i = 0; i < n; ++i) p[i] = at(i);
 }
 
 bool constrained(const IkChain& chain) noexcept {
@@ -72,15 +142,25 @@ IkResult solve_fabrik_aristidou2011(const Skeleton& skeleton, const IkChain& cha
     if (constrained(chain)) {
       // With limits the positions are turned into (limited) rotations after every iteration, and
       // the next iteration starts from the positions the limited pose really has.
+      // The best pose seen is kept: against limits the iterations need not improve every time.
+      SavedRotations best;
+      best.save(chain.joints, pose);
+      float best_error = error;
       int stalled = 0;
-      while (error > settings.tolerance && r.iterations < settings.max_iterations && stalled < 3) {
+      while (error > settings.tolerance && r.iterations < settings.max_iterations && stalled < 5) {
         ++r.iterations;
         reach_once(p, d, n, root, target);
-        to_rotations(skeleton, chain, p, pose, model);
-        const float e = glm::length(p[n - 1] - target);
-        stalled = e < error ? 0 : stalled + 1;
-        error = e;
+        to_limited_rotations(skeleton, chain, p, pose, model);
+        error = glm::length(p[n - 1] - target);
+        if (error < best_error) {
+          best_error = error;
+          best.save(chain.joints, pose);
+          stalled = 0;
+        } else {
+          ++stalled;
+        }
       }
+      if (best_error < error) best.restore(skeleton, pose, model);
     } else {
       if (glm::length(target - root) >= reach) {
         // Unreachable: every joint on the line from the root towards the target.

@@ -109,7 +109,13 @@ IkResult solve_jacobian(const Skeleton& skeleton, std::span<const IkEffector> ef
   std::vector<glm::vec3> axes(static_cast<std::size_t>(cols));
   std::vector<glm::vec3> origins(movers.size());
 
+  std::vector<int> turning_joints;
+  for (const Mover& mv : movers) turning_joints.push_back(mv.joint);
+  // The best pose seen is kept (by its largest error): clamping to limits can make steps worse.
+  SavedRotations best;
+  best.save(turning_joints, pose);
   measure_all(effectors, model, settings, r);
+  float best_error = r.error + r.angular_error * static_cast<float>(sys.reach);
   while (!r.reached && r.iterations < settings.max_iterations) {
     ++r.iterations;
     // The axes of every angle, in model space, at the current pose.
@@ -184,6 +190,15 @@ IkResult solve_jacobian(const Skeleton& skeleton, std::span<const IkEffector> ef
       local_to_model(skeleton, pose, mv.joint, model);
       covered_end = skeleton.subtree_end(static_cast<std::size_t>(mv.joint));
     }
+    measure_all(effectors, model, settings, r);
+    const float now = r.error + r.angular_error * static_cast<float>(sys.reach);
+    if (now < best_error) {
+      best_error = now;
+      best.save(turning_joints, pose);
+    }
+  }
+  if (!r.reached && r.error + r.angular_error * static_cast<float>(sys.reach) > best_error) {
+    best.restore(skeleton, pose, model);
     measure_all(effectors, model, settings, r);
   }
   return r;

@@ -7,7 +7,7 @@
 namespace kinema::skeleton {
 namespace {
 
-void step(const detail::JacobianSystem& s, const IkSettings& /*settings*/, std::vector<double>& dtheta) {
+void transpose_step(const detail::JacobianSystem& s, const IkSettings& /*settings*/, std::vector<double>& dtheta) {
   std::vector<double> e = s.e;
   detail::clamp_blocks(e, 0.2 * s.reach);
   detail::transpose_times(s, e, dtheta);  // J^T e
@@ -28,13 +28,13 @@ void step(const detail::JacobianSystem& s, const IkSettings& /*settings*/, std::
 
 IkResult solve_jacobian_transpose_wolovich1984(const Skeleton& skeleton, std::span<const IkEffector> effectors, const IkSettings& settings,
                                                Pose& pose, std::span<glm::mat4> model) {
-  return detail::solve_jacobian(skeleton, effectors, settings, &step, pose, model);
+  return detail::solve_jacobian(skeleton, effectors, settings, &transpose_step, pose, model);
 }
 
 IkResult solve_jacobian_transpose_wolovich1984(const Skeleton& skeleton, const IkChain& chain, const IkGoal& goal, const IkSettings& settings,
                                                Pose& pose, std::span<glm::mat4> model) {
   const IkEffector one{chain, goal, 1.0F};
-  return detail::solve_jacobian(skeleton, {&one, 1}, settings, &step, pose, model);
+  return detail::solve_jacobian(skeleton, {&one, 1}, settings, &transpose_step, pose, model);
 }
 
 }  // namespace kinema::skeleton

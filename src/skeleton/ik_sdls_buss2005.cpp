@@ -52,7 +52,7 @@ void jacobi_eigen(std::vector<double>& a, std::vector<double>& v, std::size_t m)
   }
 }
 
-void step(const detail::JacobianSystem& s, const IkSettings& /*settings*/, std::vector<double>& dtheta) {
+void sdls_step(const detail::JacobianSystem& s, const IkSettings& /*settings*/, std::vector<double>& dtheta) {
   const auto m = static_cast<std::size_t>(s.rows), n = static_cast<std::size_t>(s.cols);
   std::vector<double> g, u;
   detail::gram(s, g);
@@ -95,13 +95,13 @@ void step(const detail::JacobianSystem& s, const IkSettings& /*settings*/, std::
 
 IkResult solve_sdls_buss2005(const Skeleton& skeleton, std::span<const IkEffector> effectors, const IkSettings& settings, Pose& pose,
                              std::span<glm::mat4> model) {
-  return detail::solve_jacobian(skeleton, effectors, settings, &step, pose, model);
+  return detail::solve_jacobian(skeleton, effectors, settings, &sdls_step, pose, model);
 }
 
 IkResult solve_sdls_buss2005(const Skeleton& skeleton, const IkChain& chain, const IkGoal& goal, const IkSettings& settings, Pose& pose,
                              std::span<glm::mat4> model) {
   const IkEffector one{chain, goal, 1.0F};
-  return detail::solve_jacobian(skeleton, {&one, 1}, settings, &step, pose, model);
+  return detail::solve_jacobian(skeleton, {&one, 1}, settings, &sdls_step, pose, model);
 }
 
 }  // namespace kinema::skeleton

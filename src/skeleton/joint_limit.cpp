@@ -12,15 +12,10 @@ namespace {
 constexpr float kPi = 3.14159265358979F;
 constexpr float kAngleSlack = 1e-5F;  // float pi and the caller's pi may differ in the last bits
 
-float wrap(float a) noexcept {
-  a = std::remainder(a, 2.0F * kPi);
-  return a <= -kPi ? a + 2.0F * kPi : a;
-}
-
 // The angle in [lo, hi] nearest a around the circle.
 float clamp_angle(float a, float lo, float hi) noexcept {
   if (a >= lo && a <= hi) return a;
-  return std::abs(wrap(a - lo)) <= std::abs(wrap(a - hi)) ? lo : hi;
+  return std::abs(wrap_angle(a - lo)) <= std::abs(wrap_angle(a - hi)) ? lo : hi;
 }
 
 glm::quat clamp_offset(const JointLimit& limit, const glm::quat& offset) noexcept {
@@ -83,6 +78,11 @@ Status validate(const JointLimit& limit) {
   return {};
 }
 
+float wrap_angle(float a) noexcept {
+  a = std::remainder(a, 2.0F * kPi);
+  return a <= -kPi ? a + 2.0F * kPi : a;
+}
+
 float angle_between(const glm::quat& a, const glm::quat& b) noexcept {
   const glm::quat d = glm::conjugate(a) * b;
   return 2.0F * std::atan2(glm::length(glm::vec3(d.x, d.y, d.z)), std::abs(d.w));
@@ -94,7 +94,7 @@ SwingTwist swing_twist(const glm::quat& q, const glm::vec3& axis) noexcept {
   const float n = std::sqrt(twist.w * twist.w + along * along);
   // A swing of exactly half a turn leaves no twist to find: call it none.
   twist = n > 1e-9F ? glm::quat(twist.w / n, twist.x / n, twist.y / n, twist.z / n) : glm::quat(1.0F, 0.0F, 0.0F, 0.0F);
-  const float angle = wrap(2.0F * std::atan2(n > 1e-9F ? along / n : 0.0F, n > 1e-9F ? q.w / n : 1.0F));
+  const float angle = wrap_angle(2.0F * std::atan2(n > 1e-9F ? along / n : 0.0F, n > 1e-9F ? q.w / n : 1.0F));
   return {q * glm::conjugate(twist), twist, angle};
 }
 

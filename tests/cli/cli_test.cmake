@@ -62,7 +62,7 @@ expect(RC 2 ARGS)
 
 # --- key-frame animation: kinema sample and kinema convert -------------------------------------
 # The lecture's ball as a clip file: (2.6, 1.6) at t = 0.6 with linear keys (see docs/curves.md).
-expect(RC 0 OUT "\"values\":\\[\\[2.59999990463257,1.59999990463257,0.0\\]\\]" ARGS sample ${SCENES}/clips/lecture-ball.json --at 0.6)
+expect(RC 0 OUT "\"values\":\\[\\[2.6,1.5999999,0.0\\]\\]" ARGS sample ${SCENES}/clips/lecture-ball.json --at 0.6)
 expect(RC 0 OUT "\"times\":\\[0.0,0.5,1.0\\]" ARGS sample ${SCENES}/clips/lecture-ball.json --fps 2)
 expect(RC 0 OUT "sample" ARGS sample --help)
 expect(RC 2 ERR "give the times with --at" ARGS sample ${SCENES}/clips/lecture-ball.json)
@@ -154,6 +154,37 @@ file(WRITE ${TMP}/badskin/RiggedSimple.gltf "${rigged}")
 file(COPY ${SHARED}/gltf/RiggedSimple/RiggedSimple0.bin DESTINATION ${TMP}/badskin)
 expect(RC 2 ERR "RiggedSimple.gltf: meshes\\[0\\].primitives\\[0\\]: attributes.JOINTS_0/WEIGHTS_0 \\(accessors 1, 4\\): vertex 0 influence 0: every weight of the vertex is zero"
        ARGS pose ${TMP}/badskin/RiggedSimple.gltf --at 0)
+
+# --- inverse kinematics: kinema ik ------------------------------------------------------------
+# The FABRIK paper's ten-joint chain towards a target out of reach: laid out straight along it, the
+# error the distance less the reach (3 - 0.9 = 2.1).
+expect(RC 0 OUT "\"reached\":false,.*\"error\":2\\.1[0-9]*,.*\"name\":\"j9\",\"position\":.0\\.9[0-9]*,[-0-9.e]*,0\\.0."
+       ARGS ik ${SCENES}/ik/chain10.json --target 3,0,0)
+foreach(solver ccd fabrik jacobian-transpose dls sdls)
+  expect(RC 0 OUT "\"solver\":\"${solver}\",\"reached\":true" ARGS ik ${SCENES}/ik/chain10.json --target 0.3,0.5,0.2 --solver ${solver})
+  expect(RC 0 OUT "\"reached\":true" ARGS ik ${SCENES}/ik/arm.json --target 0.5,1.6,0.3 --solver ${solver})
+endforeach()
+# With an orientation goal the effector joint takes it (angular error 0 to float precision).
+expect(RC 0 OUT "\"reached\":true,.*\"angular_error\":[0-9.e-]*,\"joints\".*\"name\":\"j9\",.*\"rotation\":"
+       ARGS ik ${SCENES}/ik/chain10.json --target 0.3,0.5,0.2 --orientation 0,0,0.3826834,0.9238795 --solver dls)
+# Two-bone on a 3-4-5 triangle: bones 0.3 and 0.4 up +y, the target 0.5 m along +x; the elbow, bent
+# towards the default pole +z, is where the triangle's right angle is: (0.3^2 / 0.5, 0, 0.3 x 0.4 / 0.5).
+file(WRITE ${TMP}/ik345.json "{\"format\": \"kinema-ik-chain\", \"version\": 1, \"joints\": [{\"name\": \"hip\"}, {\"name\": \"knee\", \"translation\": [0, 0.3, 0]}, {\"name\": \"ankle\", \"translation\": [0, 0.4, 0]}]}")
+expect(RC 0 OUT "\"reached\":true.*\"name\":\"knee\",\"position\":.0\\.1(8|79999)[0-9]*,-?[0-9.e-]*,0\\.2(4|39999)[0-9]*..*\"name\":\"ankle\",\"position\":.0\\.(5|49999)"
+       ARGS ik ${TMP}/ik345.json --target 0.5,0,0 --solver two-bone)
+expect(RC 0 OUT "ik" ARGS ik --help)
+# Bad input: named, status 2, nothing on stdout.
+file(WRITE ${TMP}/ik-minmax.json "{\"format\": \"kinema-ik-chain\", \"version\": 1, \"joints\": [{\"name\": \"a\"}, {\"name\": \"b\", \"translation\": [0, 1, 0], \"limit\": {\"hinge\": {\"axis\": [1, 0, 0], \"min\": 2, \"max\": 1}}}, {\"name\": \"c\", \"translation\": [0, 1, 0]}]}")
+expect(RC 2 OUT "^$" ERR "ik-minmax.json: joints.1..limit.hinge: min: 2.000000 is above max 1.000000" ARGS ik ${TMP}/ik-minmax.json --target 1,1,0)
+file(WRITE ${TMP}/ik-broken.json "{\"format\": \"kinema-ik-chain\",\n \"version\": 1,\n \"joints\": [{\"name\": \"a\"},]}")
+expect(RC 2 OUT "^$" ERR "ik-broken.json: not valid JSON at line 3, column" ARGS ik ${TMP}/ik-broken.json --target 1,1,0)
+file(WRITE ${TMP}/ik-typo.json "{\"format\": \"kinema-ik-chain\", \"version\": 1, \"joints\": [{\"name\": \"a\"}, {\"name\": \"b\", \"translaton\": [0, 1, 0]}]}")
+expect(RC 2 OUT "^$" ERR "ik-typo.json: joints.1..translaton: not a field here" ARGS ik ${TMP}/ik-typo.json --target 1,1,0)
+expect(RC 2 OUT "^$" ERR "--target: item 1: \"nan\" is not a finite number" ARGS ik ${SCENES}/ik/chain10.json --target 1,nan,0)
+expect(RC 2 OUT "^$" ERR "--target: expected x,y,z, found 2 numbers" ARGS ik ${SCENES}/ik/chain10.json --target 1,0)
+expect(RC 2 OUT "^$" ERR "--orientation: expected a non-zero quaternion" ARGS ik ${SCENES}/ik/chain10.json --target 1,0,0 --orientation 0,0,0,0)
+expect(RC 2 OUT "^$" ERR "--solver: expected ccd, fabrik" ARGS ik ${SCENES}/ik/chain10.json --target 1,0,0 --solver newton)
+expect(RC 2 OUT "^$" ERR "two-bone IK takes exactly 3" ARGS ik ${SCENES}/ik/arm.json --target 1,0,0 --solver two-bone)
 
 # --- particles: kinema run ---------------------------------------------------------------------
 # The lecture's explicit Euler example as a scene: (0.1, 0.2), (0.2, -0.6), (0.3, -2.4).

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: Kinema contributors
 // libFuzzer over the animation file readers: the first byte picks the reader (a Kinema clip in JSON,
-// a glTF file in JSON form, a binary .glb), the rest is the file. Whatever a reader accepts is also
+// a glTF file in JSON form, a binary .glb, an IK chain file), the rest is the file. Whatever a reader accepts is also
 // built and sampled, so that a file that reads cleanly cannot crash playback either; a glTF file's
-// skins are also built into a character (kinema::skeleton), posed and skinned both ways.
+// skins are also built into a character (kinema::skeleton), posed and skinned both ways; an IK chain
+// that reads is solved by every solver, and no solver may leave its limits.
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
@@ -13,6 +14,12 @@
 #include "kinema/anim/gltf.h"
 #include "kinema/skeleton/clip_binding.h"
 #include "kinema/skeleton/gltf_character.h"
+#include "kinema/skeleton/ik_ccd_wang1991.h"
+#include "kinema/skeleton/ik_chain_file.h"
+#include "kinema/skeleton/ik_dls_wampler1986.h"
+#include "kinema/skeleton/ik_fabrik_aristidou2011.h"
+#include "kinema/skeleton/ik_jacobian_transpose_wolovich1984.h"
+#include "kinema/skeleton/ik_sdls_buss2005.h"
 #include "kinema/skeleton/pose.h"
 
 namespace {
@@ -49,11 +56,31 @@ void pose_and_skin(const kinema::anim::GltfAnimations& file) {
   }
 }
 
+void solve_every_way(const kinema::skeleton::IkChainFile& file) {
+  using namespace kinema::skeleton;
+  using Solver = IkResult (*)(const Skeleton&, const IkChain&, const IkGoal&, const IkSettings&, Pose&, std::span<glm::mat4>);
+  const IkChain chain = file.chain();
+  if (!validate_chain(file.skeleton, chain)) return;
+  IkSettings settings;
+  settings.max_iterations = 20;
+  for (Solver solve : {Solver(&solve_ccd_wang1991), Solver(&solve_fabrik_aristidou2011), Solver(&solve_jacobian_transpose_wolovich1984),
+                       Solver(&solve_dls_wampler1986), Solver(&solve_sdls_buss2005)}) {
+    Pose pose = file.skeleton.rest_pose();
+    std::vector<glm::mat4> model(file.skeleton.joint_count());
+    local_to_model(file.skeleton, pose, model);
+    const IkResult r = solve(file.skeleton, chain, IkGoal(glm::vec3(0.3F, 0.5F, -0.2F)), settings, pose, model);
+    if (r.iterations > settings.max_iterations) __builtin_trap();
+    for (std::size_t j = 0; j < file.joints.size(); ++j) {
+      if (limit_excess(file.limits[j], file.skeleton.rest_pose().rotation[j], pose.rotation[j]) > 1e-3F) __builtin_trap();
+    }
+  }
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
-  const std::uint8_t kind = data[0] % 3;
+  const std::uint8_t kind = data[0] % 4;
   std::span<const std::uint8_t> file(data + 1, size - 1);
   if (kind == 0) {
     auto clip = kinema::anim::clip_from_json_text(std::string_view(reinterpret_cast<const char*>(file.data()), file.size()));
@@ -61,6 +88,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       play(*clip);
       (void)kinema::anim::clip_to_json(*clip).dump();
     }
+  } else if (kind == 3) {
+    auto chain = kinema::skeleton::ik_chain_from_json_text(std::string_view(reinterpret_cast<const char*>(file.data()), file.size()));
+    if (chain) solve_every_way(*chain);
   } else {
     auto gltf = kinema::anim::read_gltf_from_memory(kind == 1 ? "fuzz.gltf" : "fuzz.glb", file);
     if (gltf) {

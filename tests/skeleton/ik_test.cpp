@@ -12,6 +12,7 @@
 #include "kinema/core/random.h"
 #include "kinema/skeleton/ik_aim.h"
 #include "kinema/skeleton/ik_ccd_wang1991.h"
+#include "kinema/skeleton/ik_chain_file.h"
 #include "kinema/skeleton/ik_dls_wampler1986.h"
 #include "kinema/skeleton/ik_fabrik_aristidou2011.h"
 #include "kinema/skeleton/ik_jacobian_transpose_wolovich1984.h"
@@ -288,6 +289,7 @@ TEST(IkLimits, NoSolverEverLeavesAJointLimit) {
   Pcg32 rng(1986);
   float worst = 0.0F;
   int reached = 0, solves = 0;
+  std::array<int, 5> by_solver{};
   for (int c = 0; c < 40; ++c) {
     const LimitedChain lc = random_limited_chain(rng);
     const IkChain chain(lc.joints, lc.limits);
@@ -298,7 +300,8 @@ TEST(IkLimits, NoSolverEverLeavesAJointLimit) {
       const bool orient = t % 5 == 0;
       const IkGoal goal = orient ? IkGoal(target, glm::normalize(glm::quat(uf(rng, -1, 1), uf(rng, -1, 1), uf(rng, -1, 1), 1.0F)))
                                  : IkGoal(target);
-      for (const auto& [solve, name] : solvers) {
+      for (std::size_t k = 0; k < 5; ++k) {
+        const auto& [solve, name] = solvers[k];
         Pose pose = lc.skeleton.rest_pose();
         local_to_model(lc.skeleton, pose, model);
         IkSettings settings;
@@ -313,11 +316,13 @@ TEST(IkLimits, NoSolverEverLeavesAJointLimit) {
         ASSERT_NEAR(r.error, glm::length(glm::vec3(check[5][3]) - target), 1e-5F) << name;
         ASSERT_EQ(r.reached, r.error <= settings.tolerance && r.angular_error <= settings.angular_tolerance) << name;
         reached += r.reached ? 1 : 0;
+        by_solver[k] += r.reached ? 1 : 0;
         ++solves;
       }
     }
   }
-  std::printf("limits: worst excess %.2e rad; %d of %d limited solves reached\n", worst, reached, solves);
+  std::printf("limits: worst excess %.2e rad; %d of %d limited solves reached (CCD %d, FABRIK %d, JT %d, DLS %d, SDLS %d of %d)\n",
+              worst, reached, solves, by_solver[0], by_solver[1], by_solver[2], by_solver[3], by_solver[4], solves / 5);
   EXPECT_GT(reached, solves / 10);  // limited chains still reach a fair share of the targets
 }
 
@@ -604,6 +609,40 @@ TEST(IkRecipes, FeetStayOnASlopeAndOnAStep) {
   EXPECT_NEAR(model[0][3].y, 0.9F, 1e-6F);
   EXPECT_NEAR(model[3][3].y, before[3][3].y + 0.1F, 1e-4F);
   EXPECT_NEAR(model[6][3].y, before[6][3].y, 1e-4F);
+}
+
+TEST(IkChainFile, ReadsTheShippedArmWithItsLimits) {
+  auto file = read_ik_chain_file(KINEMA_SOURCE_DIR "/scenes/ik/arm.json");
+  ASSERT_TRUE(file) << file.error().message;
+  ASSERT_EQ(file->skeleton.joint_count(), 4U);
+  EXPECT_EQ(file->skeleton.names()[1], "elbow");
+  EXPECT_EQ(file->limits[0].kind, JointLimit::Kind::Ball);
+  EXPECT_FLOAT_EQ(file->limits[0].swing.y, 1.2F);
+  EXPECT_FLOAT_EQ(file->limits[0].twist_min, -0.8F);
+  EXPECT_EQ(file->limits[1].kind, JointLimit::Kind::Hinge);
+  EXPECT_FLOAT_EQ(file->limits[1].max, 2.6F);
+  EXPECT_FLOAT_EQ(file->limits[2].stiffness, 0.2F);
+  EXPECT_EQ(file->limits[3].kind, JointLimit::Kind::Free);
+  EXPECT_TRUE(validate_chain(file->skeleton, file->chain()));
+  // The shoulder sits where the file puts it.
+  std::vector<glm::mat4> model(4);
+  local_to_model(file->skeleton, file->skeleton.rest_pose(), model);
+  EXPECT_FLOAT_EQ(model[3][3].y, 1.4F + 0.3F + 0.27F + 0.09F);
+}
+
+TEST(IkChainFile, NamesTheJsonPathOfWhatIsWrong) {
+  const auto error = [](std::string_view text) { return ik_chain_from_json_text(text).error().message; };
+  const std::string head = R"({"format": "kinema-ik-chain", "version": 1, "joints": [{"name": "a"}, )";
+  EXPECT_EQ(error(head + R"({"name": "b", "limit": {"ball": {"twist": [0.5, -0.5]}}}]})"),
+            "joints[1].limit.ball: twist_min: 0.500000 is above twist_max -0.500000");
+  EXPECT_EQ(error(head + R"({"name": "b", "limit": {"hinge": {"min": 0}}}]})"), "joints[1].limit.hinge.axis: missing (the hinge's axis in the joint's frame)");
+  EXPECT_EQ(error(head + R"({"name": "b", "limit": {"cone": {}}}]})"), "joints[1].limit: expected {\"hinge\": {...}} or {\"ball\": {...}}, found {\"cone\":{}}");
+  EXPECT_EQ(error(head + R"({"name": "b", "stiffness": 1.5}]})"), "joints[1].stiffness: expected a number from 0.000000 to 1.000000, found 1.5");
+  EXPECT_EQ(error(head + R"({"name": "a"}]})"), "joints[1] (a): the name \"a\" is also joints[0]'s");
+  EXPECT_EQ(error(R"({"format": "kinema-ik-chain", "version": 1, "joints": [{"name": "a"}]})"), "joints: expected from 2 to 1024 joints, found 1");
+  EXPECT_EQ(error(R"({"format": "kinema-clip", "version": 1})"), "format: expected \"kinema-ik-chain\", found \"kinema-clip\"");
+  EXPECT_EQ(error("{\n\"format\": }"), "not valid JSON at line 2, column 11: syntax error while parsing value - unexpected '}'; expected '[', '{', or a literal");
+  EXPECT_EQ(read_ik_chain_file("no-such-chain.json").error().message.rfind("no-such-chain.json", 0), 0U);
 }
 
 }  // namespace

@@ -12,6 +12,8 @@
 // ik_sdls_buss2005.h, ik_two_bone.h, ik_aim.h.
 #include <optional>
 #include <span>
+#include <utility>
+#include <vector>
 
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -95,5 +97,18 @@ void orient_effector(const Skeleton& skeleton, const IkChain& chain, const IkGoa
 /// reached.
 void measure(const IkChain& chain, const IkGoal& goal, std::span<const glm::mat4> model, const IkSettings& settings,
              IkResult& result) noexcept;
+
+/// Local rotations of some joints, kept to go back to: the best pose an iterative solver has seen,
+/// where limits keep its iterations from improving every time.
+class SavedRotations {
+ public:
+  /// Keeps the rotations of `joints` (in ascending order, as chains and the Jacobian's joints are).
+  void save(std::span<const int> joints, const Pose& pose);
+  /// Puts them back and brings the model matrices of their subtrees up to date.
+  void restore(const Skeleton& skeleton, Pose& pose, std::span<glm::mat4> model) const noexcept;
+
+ private:
+  std::vector<std::pair<int, glm::quat>> saved_;
+};
 
 }  // namespace kinema::skeleton

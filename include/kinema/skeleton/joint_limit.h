@@ -49,6 +49,9 @@ SwingTwist swing_twist(const glm::quat& q, const glm::vec3& axis) noexcept;
 /// swing is scaled back onto the cone's edge). Free limits return `local` unchanged.
 glm::quat clamp_to_limit(const JointLimit& limit, const glm::quat& rest, const glm::quat& local) noexcept;
 
+/// An angle wrapped into (-pi, pi].
+float wrap_angle(float radians) noexcept;
+
 /// The angle between two rotations (radians; accurate near zero, where acos of a dot product is not).
 float angle_between(const glm::quat& a, const glm::quat& b) noexcept;
 
