@@ -52,7 +52,9 @@ joint's model rotation, a quaternion), and prints
   {"solver", "reached", "iterations", "error", "angular_error",
    "joints": [{"name", "position": [x,y,z] (model space), "rotation": [x,y,z,w] (local)}]}
 reached is true exactly when error <= --tolerance (and angular_error <= 1e-3 rad with an
-orientation). Solvers: ccd (Wang and Chen 1991), fabrik (Aristidou and Lasenby 2011, the default),
+orientation). A tree (joints with "parent") has an end effector per branch: give one --target per
+end effector, in the file's depth-first order, and a Jacobian solver (they solve all together; error
+is then the largest). Solvers: ccd (Wang and Chen 1991), fabrik (Aristidou and Lasenby 2011, the default),
 jacobian-transpose (Wolovich and Elliott 1984), dls (Wampler 1986), sdls (Buss and Kim 2005), two-bone
 (three joints only). Every solver keeps to the file's joint limits. A target out of reach is not an
 error: the chain stretches towards it and reached is false. Bad input (a malformed file, a limit with
@@ -85,7 +87,7 @@ CLI::App* add_ik_command(CLI::App& app, IkOptions& o) {
   CLI::App* cmd = app.add_subcommand("ik", "Solve an IK chain file towards a target: reached, iterations, error and the joints as JSON");
   cmd->footer(kIkHelp);
   cmd->add_option("file", o.file, "a kinema-ik-chain .json file")->required();
-  cmd->add_option("--target", o.target, "x,y,z in model space (metres)")->required();
+  cmd->add_option("--target", o.targets, "x,y,z in model space (metres); once per end effector of a tree")->required()->expected(1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_option("--orientation", o.orientation, "x,y,z,w: the effector joint's model rotation");
   cmd->add_option("--solver", o.solver, "ccd, fabrik (default), jacobian-transpose, dls, sdls or two-bone");
   cmd->add_option("--tolerance", o.tolerance, "metres (default 0.001)");
@@ -109,9 +111,13 @@ int run_ik_command(const IkOptions& o) {
   }
   if (!(o.tolerance > 0.0) || !std::isfinite(o.tolerance)) return ik_error("--tolerance: expected a positive number of metres");
   if (o.max_iterations < 1 || o.max_iterations > 1'000'000) return ik_error("--max-iterations: expected a whole number from 1 to 1000000");
-  auto target = finite_numbers(o.target, 3, "--target", "x,y,z");
-  if (!target) return ik_error(target.error().message);
-  skeleton::IkGoal goal(glm::vec3((*target)[0], (*target)[1], (*target)[2]));
+  std::vector<skeleton::IkGoal> goals;
+  for (const std::string& text : o.targets) {
+    auto target = finite_numbers(text, 3, "--target", "x,y,z");
+    if (!target) return ik_error(target.error().message);
+    goals.emplace_back(glm::vec3((*target)[0], (*target)[1], (*target)[2]));
+  }
+  skeleton::IkGoal& goal = goals[0];
   if (!o.orientation.empty()) {
     auto q = finite_numbers(o.orientation, 4, "--orientation", "x,y,z,w");
     if (!q) return ik_error(q.error().message);
@@ -121,10 +127,17 @@ int run_ik_command(const IkOptions& o) {
   }
   auto file = skeleton::read_ik_chain_file(o.file);
   if (!file) return ik_error(file.error().message);
+  const std::size_t effectors = file->paths.size();
+  if (goals.size() != effectors) {
+    return ik_error("--target: " + o.file + " has " + std::to_string(effectors) + " end effector" + (effectors == 1 ? "" : "s") +
+                    "; give as many targets, found " + std::to_string(goals.size()));
+  }
+  const bool jacobian = o.solver == "jacobian-transpose" || o.solver == "dls" || o.solver == "sdls";
+  if (effectors > 1 && !jacobian) return ik_error("--solver " + o.solver + ": a tree needs a solver of every effector at once (jacobian-transpose, dls or sdls)");
   const skeleton::IkChain chain = file->chain();
   if (auto ok = skeleton::validate_chain(file->skeleton, chain); !ok) return ik_error(o.file + ": " + ok.error().message);
-  if (chosen->second == nullptr && file->joints.size() != 3) {
-    return ik_error("--solver two-bone: " + o.file + " has " + std::to_string(file->joints.size()) + " joints; two-bone IK takes exactly 3");
+  if (chosen->second == nullptr && file->skeleton.joint_count() != 3) {
+    return ik_error("--solver two-bone: " + o.file + " has " + std::to_string(file->skeleton.joint_count()) + " joints; two-bone IK takes exactly 3");
   }
   skeleton::IkSettings settings;
   settings.tolerance = static_cast<float>(o.tolerance);
@@ -133,7 +146,16 @@ int run_ik_command(const IkOptions& o) {
   std::vector<glm::mat4> model(file->skeleton.joint_count());
   skeleton::local_to_model(file->skeleton, pose, model);
   skeleton::IkResult r;
-  if (chosen->second != nullptr) {
+  if (effectors > 1) {
+    std::vector<skeleton::IkEffector> all;
+    for (std::size_t k = 0; k < effectors; ++k) all.push_back({file->chain(k), goals[k], 1.0F});
+    using Many = skeleton::IkResult (*)(const skeleton::Skeleton&, std::span<const skeleton::IkEffector>, const skeleton::IkSettings&,
+                                        skeleton::Pose&, std::span<glm::mat4>);
+    const Many many = o.solver == "dls" ? Many(&skeleton::solve_dls_wampler1986)
+                      : o.solver == "sdls" ? Many(&skeleton::solve_sdls_buss2005)
+                                           : Many(&skeleton::solve_jacobian_transpose_wolovich1984);
+    r = many(file->skeleton, all, settings, pose, model);
+  } else if (chosen->second != nullptr) {
     r = chosen->second(file->skeleton, chain, goal, settings, pose, model);
   } else {
     skeleton::TwoBoneSettings two;

@@ -4,6 +4,7 @@
 // `kinema pose`: a glTF character's joints and skinned vertices at times.
 // `kinema ik`: one IK solve of a chain file towards a target.
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -25,7 +26,7 @@ int run_pose_command(const PoseOptions& options);
 
 struct IkOptions {
   std::string file;         ///< a kinema-ik-chain JSON file
-  std::string target;       ///< "x,y,z"
+  std::vector<std::string> targets;  ///< "x,y,z", one per end effector
   std::string orientation;  ///< "x,y,z,w", optional
   std::string solver = "fabrik";
   double tolerance = 1e-3;

@@ -2,6 +2,8 @@
 // SPDX-FileCopyrightText: Kinema contributors
 #include "kinema/skeleton/ik_chain_file.h"
 
+#include <algorithm>
+
 #include "core/json_fields.h"
 #include "kinema/core/file.h"
 
@@ -88,11 +90,19 @@ Result<IkChainFile> ik_chain_from_json_text(std::string_view text) {
     const json& jj = joints[i];
     const std::string path = "joints[" + std::to_string(i) + "]";
     if (!jj.is_object()) return wrong(path, "an object", jj);
-    KINEMA_TRY(known(jj, path, {"name", "translation", "rotation", "scale", "limit", "stiffness"}));
+    KINEMA_TRY(known(jj, path, {"name", "parent", "translation", "rotation", "scale", "limit", "stiffness"}));
     RawJoint joint;
     joint.parent = static_cast<int>(i) - 1;
     if (!jj.contains("name") || !jj["name"].is_string()) return wrong(path + ".name", "a string", jj.value("name", json()));
     joint.name = jj["name"].get<std::string>();
+    if (jj.contains("parent")) {
+      if (i == 0) return fail(path + ".parent: the first joint is the root and has no parent");
+      const json& p = jj["parent"];
+      const auto found = p.is_string() ? std::find_if(raw.joints.begin(), raw.joints.end(), [&](const RawJoint& r) { return r.name == p.get<std::string>(); })
+                                        : raw.joints.end();
+      if (found == raw.joints.end()) return wrong(path + ".parent", "the name of an earlier joint", p);
+      joint.parent = static_cast<int>(found - raw.joints.begin());
+    }
     if (jj.contains("translation")) KINEMA_TRY(vec3(jj["translation"], path + ".translation", joint.rest.translation));
     if (jj.contains("rotation")) KINEMA_TRY(quaternion(jj["rotation"], path + ".rotation", joint.rest.rotation));
     if (jj.contains("scale")) KINEMA_TRY(vec3(jj["scale"], path + ".scale", joint.rest.scale));
@@ -101,11 +111,24 @@ Result<IkChainFile> ik_chain_from_json_text(std::string_view text) {
     if (jj.contains("stiffness")) KINEMA_TRY(number_in(jj["stiffness"], path + ".stiffness", limit.stiffness, 0.0F, 1.0F));
     raw.joints.push_back(std::move(joint));
     out.limits.push_back(limit);
-    out.joints.push_back(static_cast<int>(i));
   }
   auto built = Skeleton::build(raw);
   if (!built) return tl::unexpected(built.error());  // it names joints[i] itself
   out.skeleton = std::move(*built);
+  // The skeleton is in depth-first order; limits follow their joints there.
+  std::vector<JointLimit> by_joint(out.limits.size());
+  for (std::size_t k = 0; k < by_joint.size(); ++k) by_joint[k] = out.limits[static_cast<std::size_t>(out.skeleton.raw_index()[k])];
+  out.limits = std::move(by_joint);
+  for (std::size_t leaf = 0; leaf < out.skeleton.joint_count(); ++leaf) {
+    if (out.skeleton.subtree_end(leaf) != static_cast<int>(leaf) + 1) continue;  // not a leaf
+    std::vector<int> path;
+    for (int k = static_cast<int>(leaf); k >= 0; k = out.skeleton.parents()[static_cast<std::size_t>(k)]) path.insert(path.begin(), k);
+    if (path.size() < 2) continue;
+    std::vector<JointLimit> limits;
+    for (const int k : path) limits.push_back(out.limits[static_cast<std::size_t>(k)]);
+    out.paths.push_back(std::move(path));
+    out.path_limits.push_back(std::move(limits));
+  }
   return out;
 }
 

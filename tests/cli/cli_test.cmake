@@ -172,6 +172,10 @@ expect(RC 0 OUT "\"reached\":true,.*\"angular_error\":[0-9.e-]*,\"joints\".*\"na
 file(WRITE ${TMP}/ik345.json "{\"format\": \"kinema-ik-chain\", \"version\": 1, \"joints\": [{\"name\": \"hip\"}, {\"name\": \"knee\", \"translation\": [0, 0.3, 0]}, {\"name\": \"ankle\", \"translation\": [0, 0.4, 0]}]}")
 expect(RC 0 OUT "\"reached\":true.*\"name\":\"knee\",\"position\":.0\\.1(8|79999)[0-9]*,-?[0-9.e-]*,0\\.2(4|39999)[0-9]*..*\"name\":\"ankle\",\"position\":.0\\.(5|49999)"
        ARGS ik ${TMP}/ik345.json --target 0.5,0,0 --solver two-bone)
+# A Y tree: both tips reach their targets at once.
+expect(RC 0 OUT "\"solver\":\"sdls\",\"reached\":true" ARGS ik ${SCENES}/ik/tree-y.json --target 0.2,0.8,0.1 --target -0.3,0.7,0 --solver sdls)
+expect(RC 2 OUT "^$" ERR "tree-y.json has 2 end effectors; give as many targets, found 1" ARGS ik ${SCENES}/ik/tree-y.json --target 0.2,0.8,0.1 --solver dls)
+expect(RC 2 OUT "^$" ERR "--solver ccd: a tree needs a solver of every effector at once" ARGS ik ${SCENES}/ik/tree-y.json --target 0,1,0 --target 0,1,0 --solver ccd)
 expect(RC 0 OUT "ik" ARGS ik --help)
 # Bad input: named, status 2, nothing on stdout.
 file(WRITE ${TMP}/ik-minmax.json "{\"format\": \"kinema-ik-chain\", \"version\": 1, \"joints\": [{\"name\": \"a\"}, {\"name\": \"b\", \"translation\": [0, 1, 0], \"limit\": {\"hinge\": {\"axis\": [1, 0, 0], \"min\": 2, \"max\": 1}}}, {\"name\": \"c\", \"translation\": [0, 1, 0]}]}")

@@ -59,6 +59,7 @@ void pose_and_skin(const kinema::anim::GltfAnimations& file) {
 void solve_every_way(const kinema::skeleton::IkChainFile& file) {
   using namespace kinema::skeleton;
   using Solver = IkResult (*)(const Skeleton&, const IkChain&, const IkGoal&, const IkSettings&, Pose&, std::span<glm::mat4>);
+  if (file.paths.empty()) return;
   const IkChain chain = file.chain();
   if (!validate_chain(file.skeleton, chain)) return;
   IkSettings settings;
@@ -70,9 +71,27 @@ void solve_every_way(const kinema::skeleton::IkChainFile& file) {
     local_to_model(file.skeleton, pose, model);
     const IkResult r = solve(file.skeleton, chain, IkGoal(glm::vec3(0.3F, 0.5F, -0.2F)), settings, pose, model);
     if (r.iterations > settings.max_iterations) __builtin_trap();
-    for (std::size_t j = 0; j < file.joints.size(); ++j) {
+    (void)r;
+    for (std::size_t j = 0; j < file.skeleton.joint_count(); ++j) {
       if (limit_excess(file.limits[j], file.skeleton.rest_pose().rotation[j], pose.rotation[j]) > 1e-3F) __builtin_trap();
     }
+  }
+}
+
+// Every end effector at once (a tree), by the Jacobian solvers.
+void solve_tree(const kinema::skeleton::IkChainFile& file) {
+  using namespace kinema::skeleton;
+  std::vector<IkEffector> effectors;
+  for (std::size_t k = 0; k < file.paths.size() && k < 8; ++k) effectors.push_back({file.chain(k), IkGoal(glm::vec3(0.1F * static_cast<float>(k), 0.4F, 0.2F)), 1.0F});
+  if (effectors.empty()) return;
+  IkSettings settings;
+  settings.max_iterations = 10;
+  Pose pose = file.skeleton.rest_pose();
+  std::vector<glm::mat4> model(file.skeleton.joint_count());
+  local_to_model(file.skeleton, pose, model);
+  (void)solve_sdls_buss2005(file.skeleton, effectors, settings, pose, model);
+  for (std::size_t j = 0; j < file.skeleton.joint_count(); ++j) {
+    if (limit_excess(file.limits[j], file.skeleton.rest_pose().rotation[j], pose.rotation[j]) > 1e-3F) __builtin_trap();
   }
 }
 
@@ -90,7 +109,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   } else if (kind == 3) {
     auto chain = kinema::skeleton::ik_chain_from_json_text(std::string_view(reinterpret_cast<const char*>(file.data()), file.size()));
-    if (chain) solve_every_way(*chain);
+    if (chain) {
+      solve_every_way(*chain);
+      solve_tree(*chain);
+    }
   } else {
     auto gltf = kinema::anim::read_gltf_from_memory(kind == 1 ? "fuzz.gltf" : "fuzz.glb", file);
     if (gltf) {

@@ -10,7 +10,8 @@
 //               {"name": "elbow", "translation": [0, 0.3, 0], "limit": {"hinge": {"axis": [1, 0, 0], "min": 0, "max": 2.6}}},
 //               {"name": "wrist", "translation": [0, 0.25, 0]}]}
 // The first joint's translation and rotation place the chain in model space; each later joint's are
-// relative to the joint before. Angles are radians (as glTF's), rotations [x, y, z, w] quaternions.
+// relative to its parent: the joint before, or the earlier joint its "parent" names, which makes a
+// tree (a Y with two branches has two end effectors, solved together by the Jacobian solvers). Angles are radians (as glTF's), rotations [x, y, z, w] quaternions.
 // Errors name the file and the JSON path ("arm.json: joints[1].limit.hinge.min: 0.5 is above max 0.2").
 #include <string>
 #include <string_view>
@@ -23,10 +24,14 @@ namespace kinema::skeleton {
 
 struct IkChainFile {
   std::string name;
-  Skeleton skeleton;              ///< The chain's joints, root first.
-  std::vector<int> joints;        ///< 0, 1, ..., n - 1.
+  Skeleton skeleton;               ///< The file's joints, depth first (the file's own order when it already is).
   std::vector<JointLimit> limits;  ///< One per joint (Free where the file gives none).
-  [[nodiscard]] IkChain chain() const noexcept { return IkChain(joints, limits); }
+  /// Per end effector (a joint without children, in the skeleton's order): the joints from the root to it, and
+  /// their limits.
+  std::vector<std::vector<int>> paths;
+  std::vector<std::vector<JointLimit>> path_limits;
+  /// The chain to end effector k.
+  [[nodiscard]] IkChain chain(std::size_t k = 0) const noexcept { return IkChain(paths[k], path_limits[k]); }
 };
 
 /// Parses the text of a chain file.
