@@ -24,7 +24,8 @@ function(kinema_add_test_suite name)
 endfunction()
 
 kinema_add_test_suite(kinema_core_tests
-  SOURCES core/assert_test.cpp core/random_test.cpp core/result_test.cpp core/task_test.cpp core/triangle_mesh_test.cpp
+  SOURCES core/assert_test.cpp core/portable_math_test.cpp core/random_test.cpp core/result_test.cpp core/task_test.cpp
+          core/triangle_mesh_test.cpp
   DEPENDS kinema::core)
 
 kinema_add_test_suite(kinema_curve_tests

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "kinema/core/portable_math.h"
 #include "kinema/skeleton/pose.h"
 
 namespace kinema::skeleton {
@@ -43,7 +44,7 @@ glm::quat rotation_between(const glm::vec3& from, const glm::vec3& to) noexcept 
     // Opposite: half a turn about any perpendicular axis.
     glm::vec3 axis = glm::cross(glm::vec3(1, 0, 0), a);
     if (glm::dot(axis, axis) < 1e-6F) axis = glm::cross(glm::vec3(0, 1, 0), a);
-    return glm::angleAxis(3.14159265358979F, glm::normalize(axis));
+    return portable::angle_axis(3.14159265358979F, glm::normalize(axis));
   }
   // The half-way quaternion: (1 + d, a x b) normalised, no trigonometry.
   const glm::vec3 c = glm::cross(a, b);
@@ -59,7 +60,7 @@ void rotate_in_model_space(const Skeleton& skeleton, int joint, const glm::quat&
   const auto j = static_cast<std::size_t>(joint);
   const int p = skeleton.parents()[j];
   glm::quat t = turn;
-  if (limit != nullptr && limit->stiffness > 0.0F) t = glm::slerp(glm::quat(1.0F, 0.0F, 0.0F, 0.0F), turn, 1.0F - limit->stiffness);
+  if (limit != nullptr && limit->stiffness > 0.0F) t = portable::slerp(glm::quat(1.0F, 0.0F, 0.0F, 0.0F), turn, 1.0F - limit->stiffness);
   // The parent's model rotation (its matrix without scale): the turn seen from the parent's frame.
   const glm::quat parent = p < 0 ? glm::quat(1.0F, 0.0F, 0.0F, 0.0F) : model_rotation(model, p);
   glm::quat local = glm::normalize(glm::inverse(parent) * t * parent * pose.rotation[j]);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "kinema/core/portable_math.h"
 #include "kinema/skeleton/pose.h"
 
 namespace kinema::skeleton {
@@ -33,8 +34,8 @@ IkResult solve_aim(const Skeleton& skeleton, const IkChain& chain, const glm::ve
     const glm::vec3 u = up - glm::dot(up, aim.forward) * aim.forward;
     const glm::vec3 p = settings.pole - glm::dot(settings.pole, aim.forward) * aim.forward;
     float angle = settings.twist;
-    if (glm::dot(u, u) > 1e-12F && glm::dot(p, p) > 1e-12F) angle += std::atan2(glm::dot(glm::cross(u, p), aim.forward), glm::dot(u, p));
-    if (angle != 0.0F) rotate_in_model_space(skeleton, last, glm::angleAxis(angle, aim.forward), pose, model, chain.limit(n - 1));
+    if (glm::dot(u, u) > 1e-12F && glm::dot(p, p) > 1e-12F) angle += portable::atan2(glm::dot(glm::cross(u, p), aim.forward), glm::dot(u, p));
+    if (angle != 0.0F) rotate_in_model_space(skeleton, last, portable::angle_axis(angle, aim.forward), pose, model, chain.limit(n - 1));
   };
   for (std::size_t k = 0; k < n; ++k) {
     const float w = settings.weights.empty() ? (k + 1 == n ? 1.0F : 0.0F) : settings.weights[k];
@@ -45,7 +46,7 @@ IkResult solve_aim(const Skeleton& skeleton, const IkChain& chain, const glm::ve
     for (int i = 0; i < repeats; ++i) {
       const Aim aim = aim_of(model, last, settings);
       const glm::quat turn = rotation_between(aim.forward, target - aim.origin);
-      const glm::quat part = w >= 1.0F ? turn : glm::slerp(glm::quat(1.0F, 0.0F, 0.0F, 0.0F), turn, w);
+      const glm::quat part = w >= 1.0F ? turn : portable::slerp(glm::quat(1.0F, 0.0F, 0.0F, 0.0F), turn, w);
       rotate_in_model_space(skeleton, chain.joints[k], part, pose, model, chain.limit(k));
       if (k + 1 == n) {
         lean();

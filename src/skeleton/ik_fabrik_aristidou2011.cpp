@@ -7,6 +7,8 @@
 #include <cmath>
 #include <vector>
 
+#include "kinema/core/portable_math.h"
+
 namespace kinema::skeleton {
 namespace {
 
@@ -40,7 +42,7 @@ void to_rotations(const Skeleton& skeleton, const IkChain& chain, glm::vec3* p, 
 constexpr float kHalfTurn = 3.14159265358979F;
 
 float signed_angle(const glm::vec3& u, const glm::vec3& v, const glm::vec3& axis) noexcept {
-  return std::atan2(glm::dot(glm::cross(u, v), axis), glm::dot(u, v));
+  return portable::atan2(glm::dot(glm::cross(u, v), axis), glm::dot(u, v));
 }
 
 glm::vec3 along(const glm::vec3& v, const glm::vec3& unit_axis) noexcept { return v - glm::dot(v, unit_axis) * unit_axis; }
@@ -61,7 +63,7 @@ void to_limited_rotations(const Skeleton& skeleton, const IkChain& chain, glm::v
     if (limit.kind == JointLimit::Kind::Hinge) {
       const glm::vec3 axis = hinge_axis(i);
       const float turn = signed_angle(along(child - origin, axis), along(p[i + 1] - origin, axis), axis);
-      rotate_in_model_space(skeleton, chain.joints[i], glm::angleAxis(turn, axis), pose, model, &limit);
+      rotate_in_model_space(skeleton, chain.joints[i], portable::angle_axis(turn, axis), pose, model, &limit);
       continue;
     }
     rotate_in_model_space(skeleton, chain.joints[i], rotation_between(child - origin, p[i + 1] - origin), pose, model, &limit);
@@ -75,11 +77,11 @@ void to_limited_rotations(const Skeleton& skeleton, const IkChain& chain, glm::v
     const float big_a = glm::dot(a_perp, w), big_b = glm::dot(glm::cross(d, a_perp), w), big_c = glm::dot(a_par, w);
     const float r = std::sqrt(big_a * big_a + big_b * big_b);
     if (!(r > 1e-9F)) continue;
-    const float base = std::atan2(big_b, big_a);
+    const float base = portable::atan2(big_b, big_a);
     float candidates[2];
     int count = 0;
     if (std::abs(big_c) <= r) {
-      const float spread = std::acos(std::clamp(-big_c / r, -1.0F, 1.0F));
+      const float spread = portable::acos(std::clamp(-big_c / r, -1.0F, 1.0F));
       candidates[count++] = wrap_angle(base + spread);
       candidates[count++] = wrap_angle(base - spread);
     } else {
@@ -91,7 +93,7 @@ void to_limited_rotations(const Skeleton& skeleton, const IkChain& chain, glm::v
     const float now = swing_twist(glm::conjugate(skeleton.rest_pose().rotation[cj]) * pose.rotation[cj], glm::normalize(hinge.axis)).twist_angle;
     float best = 0.0F, best_score = 1e30F;
     for (int c = 0; c < count; ++c) {
-      const glm::quat q = glm::angleAxis(candidates[c], d);
+      const glm::quat q = portable::angle_axis(candidates[c], d);
       const glm::vec3 a2 = q * a;
       const float needed = wrap_angle(now + signed_angle(along(q * b, a2), along(w, a2), a2));
       const bool inside = needed >= hinge.min && needed <= hinge.max;
@@ -101,7 +103,7 @@ void to_limited_rotations(const Skeleton& skeleton, const IkChain& chain, glm::v
         best = candidates[c];
       }
     }
-    rotate_in_model_space(skeleton, chain.joints[i], glm::angleAxis(best, d), pose, model, &limit);
+    rotate_in_model_space(skeleton, chain.joints[i], portable::angle_axis(best, d), pose, model, &limit);
   }
   for (std::size_t i = 0; i < n; ++i) p[i] = at(i);
 }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "kinema/core/portable_math.h"
 #include "kinema/skeleton/pose.h"
 
 namespace kinema::skeleton::detail {
@@ -160,7 +161,7 @@ IkResult solve_jacobian(const Skeleton& skeleton, std::span<const IkEffector> ef
         if (d.w < 0.0F) d = -d;
         const glm::vec3 v(d.x, d.y, d.z);
         const float sl = glm::length(v);
-        const glm::vec3 rv = sl > 0.0F ? v * (2.0F * std::atan2(sl, d.w) / sl) : glm::vec3(0.0F);
+        const glm::vec3 rv = sl > 0.0F ? v * (2.0F * portable::atan2(sl, d.w) / sl) : glm::vec3(0.0F);
         for (std::size_t k = 0; k < 3; ++k) sys.e[row + 3 + k] = w * sys.reach * rv[static_cast<glm::length_t>(k)];
       }
       row += f.goal.orientation ? 6 : 3;
@@ -179,7 +180,7 @@ IkResult solve_jacobian(const Skeleton& skeleton, std::span<const IkEffector> ef
       const auto j = static_cast<std::size_t>(mv.joint);
       const int p = skeleton.parents()[j];
       const glm::quat parent = p < 0 ? glm::quat(1.0F, 0.0F, 0.0F, 0.0F) : model_rotation(model, p);
-      glm::quat local = glm::normalize(glm::inverse(parent) * glm::angleAxis(angle, omega / angle) * parent * pose.rotation[j]);
+      glm::quat local = glm::normalize(glm::inverse(parent) * portable::angle_axis(angle, omega / angle) * parent * pose.rotation[j]);
       if (mv.limit != nullptr) local = clamp_to_limit(*mv.limit, skeleton.rest_pose().rotation[j], local);
       pose.rotation[j] = local;
     }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "kinema/core/portable_math.h"
 #include "kinema/skeleton/pose.h"
 
 namespace kinema::skeleton {
@@ -52,7 +53,7 @@ IkResult plant_feet(const Skeleton& skeleton, const FootPlanting& planting, cons
     const glm::vec3 normal = glm::normalize(hits[i]->normal);
     glm::quat slope = rotation_between(glm::vec3(0.0F, 1.0F, 0.0F), normal);
     const float angle = angle_between(glm::quat(1.0F, 0.0F, 0.0F, 0.0F), slope);
-    if (angle > planting.max_slope) slope = glm::slerp(glm::quat(1.0F, 0.0F, 0.0F, 0.0F), slope, planting.max_slope / angle);
+    if (angle > planting.max_slope) slope = portable::slerp(glm::quat(1.0F, 0.0F, 0.0F, 0.0F), slope, planting.max_slope / angle);
     const int a = planting.legs[i][2];
     rotate_in_model_space(skeleton, a, glm::normalize(slope * foot[i] * glm::inverse(model_rotation(model, a))), pose, model);
   }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "kinema/core/portable_math.h"
 #include "kinema/skeleton/pose.h"
 
 namespace kinema::skeleton {
@@ -14,7 +15,7 @@ float soft_reach(float distance, float reach, float soften) noexcept {
   const float span = reach - start;
   if (distance <= start || !(span > 0.0F)) return std::min(distance, reach);
   // start + span (1 - e^-(x/span)): slope 1 where it begins, approaching the reach from below.
-  return start + span * (1.0F - std::exp(-(distance - start) / span));
+  return start + span * (1.0F - portable::exp(-(distance - start) / span));
 }
 
 IkResult solve_two_bone(const Skeleton& skeleton, const IkChain& chain, const IkGoal& goal, const TwoBoneSettings& settings, Pose& pose,
@@ -34,14 +35,14 @@ IkResult solve_two_bone(const Skeleton& skeleton, const IkChain& chain, const Ik
   const float c = std::clamp(soft_reach(distance, a + b, settings.soften), std::abs(a - b), a + b);
   // 1. The middle joint's bend: the angle at mid between its two bones by the law of cosines.
   const glm::vec3 u = ps - pm, v = pe - pm;
-  const float current = std::acos(std::clamp(glm::dot(u, v) / (a * b), -1.0F, 1.0F));
-  const float wanted = std::acos(std::clamp((a * a + b * b - c * c) / (2.0F * a * b), -1.0F, 1.0F));
+  const float current = portable::acos(std::clamp(glm::dot(u, v) / (a * b), -1.0F, 1.0F));
+  const float wanted = portable::acos(std::clamp((a * a + b * b - c * c) / (2.0F * a * b), -1.0F, 1.0F));
   glm::vec3 axis = glm::cross(u, v);
   if (glm::dot(axis, axis) < 1e-12F * a * a * b * b) axis = glm::cross(u, settings.pole);  // straight: bend towards the pole
   if (glm::dot(axis, axis) < 1e-12F) axis = glm::cross(u, glm::vec3(0, 0, 1)) + glm::cross(u, glm::vec3(0, 1, 0)) * 0.5F;
   axis = glm::normalize(axis);
   // Turning mid about axis by (current - wanted) opens (or closes) the angle from u to v.
-  rotate_in_model_space(skeleton, mid, glm::angleAxis(wanted - current, axis), pose, model);
+  rotate_in_model_space(skeleton, mid, portable::angle_axis(wanted - current, axis), pose, model);
   // 2. The start joint points the end at the target.
   pe = glm::vec3(model[e][3]);
   if (distance > 0.0F) rotate_in_model_space(skeleton, start, rotation_between(pe - ps, to_target), pose, model);
@@ -54,9 +55,9 @@ IkResult solve_two_bone(const Skeleton& skeleton, const IkChain& chain, const Ik
     float angle = settings.twist;
     if (glm::dot(mid_off, mid_off) > 1e-12F && glm::dot(pole_off, pole_off) > 1e-12F) {
       const glm::vec3 x = glm::normalize(mid_off), y = glm::normalize(pole_off);
-      angle += std::atan2(glm::dot(glm::cross(x, y), n), glm::dot(x, y));
+      angle += portable::atan2(glm::dot(glm::cross(x, y), n), glm::dot(x, y));
     }
-    if (angle != 0.0F) rotate_in_model_space(skeleton, start, glm::angleAxis(angle, n), pose, model);
+    if (angle != 0.0F) rotate_in_model_space(skeleton, start, portable::angle_axis(angle, n), pose, model);
     // The turn about the axis moves the end by float rounding only: aim once more (a correction
     // of about 1e-7 rad) so that reachable targets are met to 1e-6 m.
     pe = glm::vec3(model[e][3]);
@@ -68,7 +69,7 @@ IkResult solve_two_bone(const Skeleton& skeleton, const IkChain& chain, const Ik
     for (std::size_t k = 0; k < 2; ++k) {
       const JointLimit& limit = chain.limits[k];
       const auto j = static_cast<std::size_t>(chain.joints[k]);
-      if (limit.stiffness > 0.0F) pose.rotation[j] = glm::normalize(glm::slerp(before[k], pose.rotation[j], 1.0F - limit.stiffness));
+      if (limit.stiffness > 0.0F) pose.rotation[j] = glm::normalize(portable::slerp(before[k], pose.rotation[j], 1.0F - limit.stiffness));
       pose.rotation[j] = clamp_to_limit(limit, skeleton.rest_pose().rotation[j], pose.rotation[j]);
     }
     local_to_model(skeleton, pose, start, model);

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <string>
 
+#include "kinema/core/portable_math.h"
+
 namespace kinema::skeleton {
 namespace {
 
@@ -21,7 +23,7 @@ float clamp_angle(float a, float lo, float hi) noexcept {
 glm::quat clamp_offset(const JointLimit& limit, const glm::quat& offset) noexcept {
   const glm::vec3 axis = glm::normalize(limit.axis);
   const SwingTwist st = swing_twist(offset, axis);
-  if (limit.kind == JointLimit::Kind::Hinge) return glm::angleAxis(clamp_angle(st.twist_angle, limit.min, limit.max), axis);
+  if (limit.kind == JointLimit::Kind::Hinge) return portable::angle_axis(clamp_angle(st.twist_angle, limit.min, limit.max), axis);
   // Ball: the swing as a rotation vector (perpendicular to the axis) in the (up, side) basis.
   const glm::vec3 up = glm::normalize(limit.up - glm::dot(limit.up, axis) * axis);
   const glm::vec3 side = glm::cross(axis, up);
@@ -30,7 +32,7 @@ glm::quat clamp_offset(const JointLimit& limit, const glm::quat& offset) noexcep
   const float s = glm::length(v);
   glm::quat swing = sw;
   if (s > 0.0F) {
-    const float angle = 2.0F * std::atan2(s, sw.w);
+    const float angle = 2.0F * portable::atan2(s, sw.w);
     float a = angle * glm::dot(v, up) / s, b = angle * glm::dot(v, side) / s;
     if (limit.swing.x <= 0.0F) a = 0.0F;
     if (limit.swing.y <= 0.0F) b = 0.0F;
@@ -42,9 +44,9 @@ glm::quat clamp_offset(const JointLimit& limit, const glm::quat& offset) noexcep
     }
     const glm::vec3 w = a * up + b * side;
     const float wl = glm::length(w);
-    swing = wl > 0.0F ? glm::angleAxis(wl, w / wl) : glm::quat(1.0F, 0.0F, 0.0F, 0.0F);
+    swing = wl > 0.0F ? portable::angle_axis(wl, w / wl) : glm::quat(1.0F, 0.0F, 0.0F, 0.0F);
   }
-  const glm::quat twist = glm::angleAxis(clamp_angle(st.twist_angle, limit.twist_min, limit.twist_max), axis);
+  const glm::quat twist = portable::angle_axis(clamp_angle(st.twist_angle, limit.twist_min, limit.twist_max), axis);
   return swing * twist;
 }
 
@@ -85,7 +87,7 @@ float wrap_angle(float a) noexcept {
 
 float angle_between(const glm::quat& a, const glm::quat& b) noexcept {
   const glm::quat d = glm::conjugate(a) * b;
-  return 2.0F * std::atan2(glm::length(glm::vec3(d.x, d.y, d.z)), std::abs(d.w));
+  return 2.0F * portable::atan2(glm::length(glm::vec3(d.x, d.y, d.z)), std::abs(d.w));
 }
 
 SwingTwist swing_twist(const glm::quat& q, const glm::vec3& axis) noexcept {
@@ -94,7 +96,7 @@ SwingTwist swing_twist(const glm::quat& q, const glm::vec3& axis) noexcept {
   const float n = std::sqrt(twist.w * twist.w + along * along);
   // A swing of exactly half a turn leaves no twist to find: call it none.
   twist = n > 1e-9F ? glm::quat(twist.w / n, twist.x / n, twist.y / n, twist.z / n) : glm::quat(1.0F, 0.0F, 0.0F, 0.0F);
-  const float angle = wrap_angle(2.0F * std::atan2(n > 1e-9F ? along / n : 0.0F, n > 1e-9F ? q.w / n : 1.0F));
+  const float angle = wrap_angle(2.0F * portable::atan2(n > 1e-9F ? along / n : 0.0F, n > 1e-9F ? q.w / n : 1.0F));
   return {q * glm::conjugate(twist), twist, angle};
 }
 

@@ -182,7 +182,83 @@ export interface FluidWorld extends EmbindObject {
   surfaceIndices(): Uint32Array;
 }
 
+/** IK solvers of the skeleton module (docs/skeleton.md). */
+export type IkSolver = 'ccd' | 'fabrik' | 'jacobian-transpose' | 'dls' | 'sdls' | 'two-bone';
+
+/** A chain or tree from an IK chain file (docs/schema/ik-chain.schema.json), its pose and one target
+ *  per end effector. Solves start from the current pose. */
+export interface IkRig extends EmbindObject {
+  /** '' or the error (the previous rig stays). */
+  load(json: string): string;
+  jointCount(): number;
+  jointName(j: number): string;
+  parent(j: number): number;
+  effectorCount(): number;
+  effectorJoint(k: number): number;
+  /** Metres from the root to effector k along the bones. */
+  reach(k: number): number;
+  setTarget(k: number, x: number, y: number, z: number): void;
+  setOrientation(k: number, x: number, y: number, z: number, w: number): void;
+  clearOrientation(k: number): void;
+  /** Back to the rest pose. */
+  reset(): void;
+  /** Forward kinematics: joint j's local rotation [x, y, z, w] (clamped to its limit). */
+  setRotation(j: number, x: number, y: number, z: number, w: number): void;
+  rotation(j: number): Float32Array;
+  /** '' or what is wrong with the request (an unknown solver, two-bone on other than 3 joints, a tree with a position solver). */
+  solve(solver: IkSolver, tolerance: number, maxIterations: number): string;
+  reached(): boolean;
+  iterations(): number;
+  error(): number;
+  angularError(): number;
+  /** Microseconds per solve from the current pose (left as it was); -1 for a bad request. */
+  timeSolve(solver: IkSolver, tolerance: number, maxIterations: number, repeats: number): number;
+  /** x, y, z per joint. */
+  positions(): Float32Array;
+  /** 16 floats per joint, column major. */
+  matrices(): Float32Array;
+  /** kind (0 free, 1 hinge, 2 ball), axis xyz, up xyz, min, max, swing x y, twist min max, stiffness. */
+  limit(j: number): Float32Array;
+  /** [x, y, z, w]: the model rotation of joint j's rest frame, where its limit's axes are. */
+  limitFrame(j: number): Float32Array;
+}
+
+/** A skinned glTF character posed by Kinema: clip, planted feet, head look-at, wrist twist; skinning
+ *  matrices per glTF skin in the skin's joint order (three.js's Skeleton.boneMatrices). */
+export interface Figure extends EmbindObject {
+  addFile(uri: string, bytes: Uint8Array): void;
+  load(name: string, bytes: Uint8Array): string;
+  clipCount(): number;
+  clipName(i: number): string;
+  duration(i: number): number;
+  skinCount(): number;
+  skinJointCount(s: number): number;
+  /** What the recipes found by joint name: 'legs', 'head', 'arm', comma-separated. */
+  rig(): string;
+  /** The ground: amplitude sin(2 pi x / wavelength) cos(2 pi z / wavelength) + tilt x. */
+  setGround(amplitude: number, wavelength: number, tilt: number): void;
+  groundHeight(x: number, z: number): number;
+  setLookTarget(x: number, y: number, z: number): void;
+  setWristTwist(radians: number): void;
+  /** The pose of clip `clip` (-1: rest) at t, then the recipes asked for. */
+  update(clip: number, t: number, plantFeet: boolean, lookAt: boolean): void;
+  feetReached(): boolean;
+  feetError(): number;
+  headAngularError(): number;
+  /** Each leg's ankle height above the ground under it. */
+  ankleHeights(): Float32Array;
+  skinMatrices(s: number): Float32Array | null;
+  meshCount(): number;
+  meshVertexCount(m: number): number;
+  meshNode(m: number): number;
+  /** Mesh m's vertices skinned by Kinema, x, y, z per vertex. */
+  skinnedPositions(m: number, method: 'linear' | 'dual-quaternion'): Float32Array;
+  jointPositions(): Float32Array;
+}
+
 export interface KinemaModule {
+  IkRig: new () => IkRig;
+  Figure: new () => Figure;
   ParticleWorld: new () => ParticleWorld;
   FluidWorld: new () => FluidWorld;
   /** A PLY file's bytes as the fluid scene's inline mesh JSON ({"vertices", "triangles"}), or {"error": ...}. */
