@@ -251,6 +251,14 @@ class Figure {
     return out;
   }
 
+  /// Where the figure faces (model space, horizontal): where its toes point.
+  emscripten::val facing() {
+    glm::vec3 f(knee_pole_.x, 0.0F, knee_pole_.z);
+    f = glm::length(f) > 1e-5F ? glm::normalize(f) : glm::vec3(0, 0, 1);
+    scratch_ = {f.x, f.y, f.z};
+    return floats(scratch_.data(), 3);
+  }
+
   void set_ground(float amplitude, float wavelength, float tilt) { ground_ = {amplitude, std::max(wavelength, 0.05F), tilt}; }
   float ground_height(float x, float z) const { return ground_.height(x, z); }
   void set_look_target(float x, float y, float z) { look_ = glm::vec3(x, y, z); }
@@ -369,11 +377,17 @@ class Figure {
     const int pelvis = find_suffix("torso_joint_1");
     if (legs_.size() == 2 && pelvis >= 0) {
       pelvis_ = pelvis;
-      // Knees bend towards where the figure faces: its rest knee's offset from the hip-ankle line.
+      // The figure faces where its toes point from its ankles (leg_joint_L_5 from leg_joint_L_3), and
+      // its knees bend that way; without toes, the way its rest knee stands off the hip-ankle line.
       const glm::vec3 hip(model_of_rest(legs_[0][0])), knee(model_of_rest(legs_[0][1])), ankle(model_of_rest(legs_[0][2]));
-      const glm::vec3 n = glm::normalize(ankle - hip);
-      const glm::vec3 off = (knee - hip) - glm::dot(knee - hip, n) * n;
-      knee_pole_ = glm::length(off) > 1e-5F ? glm::normalize(off) : glm::vec3(0, 0, 1);
+      const int toe = find_suffix("leg_joint_L_5");
+      glm::vec3 forward = toe >= 0 ? model_of_rest(toe) - ankle : glm::vec3(0.0F);
+      forward.y = 0.0F;
+      if (glm::length(forward) < 1e-5F) {
+        const glm::vec3 n = glm::normalize(ankle - hip);
+        forward = (knee - hip) - glm::dot(knee - hip, n) * n;
+      }
+      knee_pole_ = glm::length(forward) > 1e-5F ? glm::normalize(forward) : glm::vec3(0, 0, 1);
     } else {
       legs_.clear();
     }
@@ -469,6 +483,7 @@ EMSCRIPTEN_BINDINGS(kinema_skeleton) {
       .function("skinCount", &Figure::skin_count)
       .function("skinJointCount", &Figure::skin_joint_count)
       .function("rig", &Figure::rig)
+      .function("facing", &Figure::facing)
       .function("setGround", &Figure::set_ground)
       .function("groundHeight", &Figure::ground_height)
       .function("setLookTarget", &Figure::set_look_target)

@@ -19,7 +19,7 @@ import './style.css';
 import { loadEngine } from './engine';
 import { FrameHud } from './hud';
 import type { AnimClip } from './kinema';
-import { createView3d } from './view3d';
+import { addStudioLights, createView3d } from './view3d';
 
 const kinema = await loadEngine();
 const hud = new FrameHud();
@@ -72,10 +72,7 @@ const { view, renderer, scene, camera, controls, resize: fitView } = createView3
 camera.position.set(0, 2, 11);
 controls.target.set(0, 1, 0);
 camera.lookAt(controls.target);
-scene.add(new THREE.HemisphereLight(0xdde6ff, 0x202020, 1.6));
-const sun = new THREE.DirectionalLight(0xffffff, 2.0);
-sun.position.set(4, 8, 6);
-scene.add(sun);
+addStudioLights(scene);
 const grid = new THREE.GridHelper(20, 20, 0x2a2e36, 0x1c1f25);
 grid.position.y = -0.5;
 scene.add(grid);

@@ -235,6 +235,8 @@ export interface Figure extends EmbindObject {
   skinJointCount(s: number): number;
   /** What the recipes found by joint name: 'legs', 'head', 'arm', comma-separated. */
   rig(): string;
+  /** [x, 0, z]: where the figure faces (where its toes point; its knees bend that way). */
+  facing(): Float32Array;
   /** The ground: amplitude sin(2 pi x / wavelength) cos(2 pi z / wavelength) + tilt x. */
   setGround(amplitude: number, wavelength: number, tilt: number): void;
   groundHeight(x: number, z: number): number;

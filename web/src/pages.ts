@@ -38,4 +38,10 @@ export const pages: StudioPage[] = [
     summary:
       'A dam break, a double dam break, a drop into a pool and water poured over a sphere, simulated by DFSPH (or the weakly compressible solvers of Becker and Teschner and of Mueller) with walls of boundary particles: spheres coloured by speed, density or pressure; push the water with the mouse; switch solver, kernel and neighbour structure and change every parameter live.',
   },
+  {
+    href: 'ik.html',
+    title: 'Skeletons and inverse kinematics',
+    summary:
+      'Forward kinematics joint by joint, then drag a target and watch a chain follow by CCD, FABRIK, Jacobian transpose, damped or selectively damped least squares or two-bone IK, within hinge and cone limits, with iterations, error and microseconds per solve; a Y tree with two targets; a glTF character walking on rippled ground with its feet planted, its head following the mouse, skinned by three.js from Kinema\'s matrices beside Kinema\'s own dual quaternion skinning.',
+  },
 ];

@@ -53,3 +53,11 @@ export function createView3d(fov: number, near: number, far: number): View3d {
   };
   return { view, renderer, scene, camera, controls, resize, ray, screenOf };
 }
+
+/** The studio's lighting for lit (non-particle) scenes: a sky-ground hemisphere and a sun. */
+export function addStudioLights(scene: THREE.Scene): void {
+  scene.add(new THREE.HemisphereLight(0xdde6ff, 0x202020, 1.6));
+  const sun = new THREE.DirectionalLight(0xffffff, 2.0);
+  sun.position.set(4, 8, 6);
+  scene.add(sun);
+}

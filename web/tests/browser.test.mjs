@@ -719,3 +719,95 @@ test('pressing on the water and dragging moves it along with the pointer', async
   assert.deepEqual(problems, []);
   await page.close();
 });
+
+test('the IK page: dragging the target moves the chain, and reached turns false past full reach', async () => {
+  const { page, problems } = await open('ik.html?scene=chain');
+  await page.waitForFunction(() => window.__studio.frames > 5);
+  const start = await page.evaluate(() => ({ last: window.__studio.last(), effector: window.__studio.effector(0), target: window.__studio.target(0) }));
+  assert.equal(start.last.reached, true, `the chain reaches its first target (error ${start.last.error})`);
+  // Drag the gizmo's centre (it moves the target in the view plane).
+  const drag = async (dx, dy) => {
+    const from = await page.evaluate(() => window.__studio.targetScreen(0));
+    await page.mouse.move(from.x, from.y);
+    await page.mouse.down();
+    await page.mouse.move(from.x + dx, from.y + dy, { steps: 8 });
+    await page.mouse.up();
+    await page.waitForFunction((n) => window.__studio.frames > n, (await page.evaluate(() => window.__studio.frames)) + 3);
+    return page.evaluate(() => ({ last: window.__studio.last(), effector: window.__studio.effector(0), target: window.__studio.target(0),
+      reach: window.__studio.rig.reach(0) }));
+  };
+  const near = await drag(-60, -40);
+  const moved = Math.hypot(...near.target.map((v, i) => v - start.target[i]));
+  assert.ok(moved > 0.05, `the drag moved the target by ${moved} m`);
+  assert.equal(near.last.reached, true, `reached after a small drag (error ${near.last.error})`);
+  const gap = Math.hypot(...near.effector.map((v, i) => v - near.target[i]));
+  assert.ok(gap <= 1e-3 + 1e-6, `the effector follows the target (${gap} m off)`);
+  await page.screenshot({ path: path.join(shots, 'ik-chain.png') });
+  // Far past full reach: not reached, and FABRIK lays the chain straight towards it.
+  const far = await drag(700, -250);
+  const distance = Math.hypot(...far.target);
+  assert.ok(distance > far.reach, `the target went out of reach (${distance} m against ${far.reach} m)`);
+  assert.equal(far.last.reached, false, 'reached turns false past full reach');
+  assert.ok(Math.abs(far.last.error - (distance - far.reach)) < 1e-4, `error ${far.last.error} is distance less reach ${distance - far.reach}`);
+  await page.screenshot({ path: path.join(shots, 'ik-out-of-reach.png') });
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('the IK page solves with every solver, within limits, on the chain, the arm and the Y tree', async () => {
+  const { page, problems } = await open('ik.html?scene=chain');
+  const runs = await page.evaluate(async () => {
+    const s = window.__studio;
+    const out = [];
+    const frame = () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    for (const [scene, limits, solvers] of [['chain', 'hinges', ['fabrik', 'ccd', 'dls', 'sdls', 'jacobian-transpose']], ['chain', 'cones', ['fabrik', 'ccd', 'dls', 'sdls']],
+      ['arm', 'none', ['fabrik', 'ccd', 'dls', 'sdls']], ['tree', 'none', ['dls', 'sdls', 'jacobian-transpose']]]) {
+      s.state.limits = limits;
+      s.switchScene(scene);
+      for (const solver of solvers) {
+        s.state.solver = solver;
+        await frame();
+        out.push({ scene, limits, solver, error: document.getElementById('error').textContent, last: s.last() });
+      }
+    }
+    return out;
+  });
+  for (const r of runs) {
+    assert.equal(r.error, '', `${r.scene} ${r.limits} ${r.solver}: no error`);
+    assert.ok(Number.isFinite(r.last.error) && r.last.iterations >= 0, `${r.scene} ${r.limits} ${r.solver}: a result`);
+  }
+  assert.ok(runs.filter((r) => r.scene === 'tree').every((r) => r.last.reached), 'the Y tree reaches both targets');
+  await page.screenshot({ path: path.join(shots, 'ik-tree.png') });
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('the IK page\'s character draws with a clean console and its feet stay on the ground', async () => {
+  const { page, problems } = await open('ik.html?scene=character&autoplay=0');
+  await page.waitForFunction(() => window.__studio.characterLoaded(), null, { timeout: 30000 });
+  const frames = await page.evaluate(async () => {
+    const s = window.__studio;
+    const out = [];
+    for (let i = 0; i < 8; i++) {
+      s.state.time = 0.17 * i;
+      await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+      const f = s.figure();
+      const drawn = { reached: f.feetReached(), error: f.feetError(), heights: Array.from(f.ankleHeights()) };
+      // The clip's own ankle heights above flat ground at y = 0, with nothing planted.
+      f.setGround(0, 1, 0);
+      f.update(0, s.state.time, false, false);
+      drawn.clip = Array.from(f.ankleHeights());
+      f.setGround(s.state.amplitude, s.state.wavelength, s.state.tilt);
+      out.push(drawn);
+    }
+    return out;
+  });
+  for (const [i, f] of frames.entries()) {
+    assert.ok(f.reached && f.error < 1e-3, `frame ${i}: the feet are planted (error ${f.error} m)`);
+    // Each ankle is as high above the rippled ground under it as the clip has it above flat ground.
+    f.heights.forEach((h, k) => assert.ok(Math.abs(h - f.clip[k]) < 1e-3, `frame ${i}: ankle ${k} is ${h} m above the ground, the clip has ${f.clip[k]} m`));
+  }
+  await page.screenshot({ path: path.join(shots, 'ik-character.png') });
+  assert.deepEqual(problems, []);
+  await page.close();
+});
