@@ -3,7 +3,8 @@
 // Skeletons natively (the benchmark set): local-to-model for 1000 skeletons of 64 joints;
 // linear blend and dual quaternion skinning of 4 influences in vertices per second on 1 and 2
 // threads; IK in time per solve for a 10-joint chain to 1e-3 of its length over 200 random
-// reachable targets (CCD, FABRIK; mean sweeps as a counter) and two-bone per solve.
+// reachable targets (every solver; mean sweeps as a counter) and two-bone per solve. The fixtures are
+// in skeleton_fixtures.h, which the wasm benchmark shares.
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -18,35 +19,13 @@
 #include "kinema/skeleton/ik_two_bone.h"
 #include "kinema/skeleton/pose.h"
 #include "kinema/skeleton/skin.h"
+#include "skeleton_fixtures.h"
 
 using namespace kinema;
 using namespace kinema::skeleton;
+using namespace kinema::bench;
 
 namespace {
-
-// A 64-joint tree: a spine of 8 with four limbs of 14 (the shape of a humanoid with fingers).
-Skeleton humanoid64() {
-  RawSkeleton raw;
-  Pcg32 rng(64);
-  const auto add = [&](int parent) {
-    RawJoint j;
-    j.name = "j";  // (not "j" + std::to_string(n): GCC 12's false -Wrestrict at -O3, its bug 105329)
-    j.name += std::to_string(raw.joints.size());
-    j.parent = parent;
-    j.rest.translation = glm::vec3(rng.uniform(-0.1, 0.1), rng.uniform(0.05, 0.2), rng.uniform(-0.1, 0.1));
-    j.rest.rotation = glm::normalize(glm::quat(1.0F, static_cast<float>(rng.uniform(-0.2, 0.2)), static_cast<float>(rng.uniform(-0.2, 0.2)),
-                                               static_cast<float>(rng.uniform(-0.2, 0.2))));
-    raw.joints.push_back(j);
-    return static_cast<int>(raw.joints.size() - 1);
-  };
-  int spine = add(-1);
-  for (int i = 1; i < 8; ++i) spine = add(spine);
-  for (int limb = 0; limb < 4; ++limb) {
-    int j = add(limb < 2 ? 7 : 0);
-    for (int k = 1; k < 14; ++k) j = add(j);
-  }
-  return Skeleton::build(raw).value();
-}
 
 void BM_LocalToModel_1000x64(benchmark::State& state) {
   const Skeleton s = humanoid64();
@@ -60,30 +39,6 @@ void BM_LocalToModel_1000x64(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * 1000 * static_cast<std::int64_t>(s.joint_count()));  // joints: 1e9 / rate = ns per joint
 }
 BENCHMARK(BM_LocalToModel_1000x64)->Unit(benchmark::kMicrosecond);
-
-// 100 000 vertices with 4 influences each over the 64 joints.
-const Skin& big_skin() {
-  static const Skin skin = [] {
-    RawSkin raw;
-    Pcg32 rng(4);
-    for (int j = 0; j < 64; ++j) {
-      raw.joints.push_back(j);
-      raw.inverse_bind.emplace_back(1.0F);
-    }
-    raw.influences = 4;
-    for (int v = 0; v < 100000; ++v) {
-      raw.positions.emplace_back(rng.uniform(-1, 1), rng.uniform(0, 2), rng.uniform(-1, 1));
-      raw.normals.emplace_back(0.0F, 1.0F, 0.0F);
-      const std::uint32_t base = rng.bounded(61);
-      for (std::uint32_t k = 0; k < 4; ++k) {
-        raw.vertex_joints.push_back(base + k);
-        raw.vertex_weights.push_back(0.1F + rng.uniform_float());
-      }
-    }
-    return Skin::build(raw, 64).value();
-  }();
-  return skin;
-}
 
 void run_skinning(benchmark::State& state, SkinningMethod method, bool normals) {
   const Skeleton s = humanoid64();
@@ -114,53 +69,13 @@ BENCHMARK(BM_SkinLinearBlend4_PositionsNormals)->Arg(1)->Arg(2)->Unit(benchmark:
 BENCHMARK(BM_SkinDualQuaternion4_Positions)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_SkinDualQuaternion4_PositionsNormals)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
-// The 10-joint chain (bones of 0.1 m, reach 0.9) from straight, towards 200 random reachable targets.
-struct ChainCase {
-  Skeleton skeleton;
-  std::vector<int> chain;
-  std::vector<glm::vec3> targets;
-};
-
-const ChainCase& chain10() {
-  static const ChainCase c = [] {
-    ChainCase k;
-    RawSkeleton raw;
-    for (int i = 0; i < 10; ++i) {
-      RawJoint j;
-      j.name = "j";  // (not "j" + std::to_string(i): GCC 12's false -Wrestrict, bug 105329)
-      j.name += std::to_string(i);
-      j.parent = i - 1;
-      j.rest.translation = i == 0 ? glm::vec3(0.0F) : glm::vec3(0.0F, 0.1F, 0.0F);
-      raw.joints.push_back(j);
-      k.chain.push_back(i);
-    }
-    k.skeleton = Skeleton::build(raw).value();
-    Pcg32 rng(200);
-    while (k.targets.size() < 200) {
-      const glm::vec3 p(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
-      if (glm::length(p) < 0.9F) k.targets.push_back(p * 0.98F);
-    }
-    return k;
-  }();
-  return c;
-}
-
-using Solver = IkResult (*)(const Skeleton&, const IkChain&, const IkGoal&, const IkSettings&, Pose&, std::span<glm::mat4>);
-
 void run_chain(benchmark::State& state, Solver solve) {
-  const ChainCase& c = chain10();
-  IkSettings settings;
-  settings.tolerance = 1e-3F * 0.9F;  // 1e-3 of the chain's length
-  settings.max_iterations = 1000;
-  std::vector<glm::mat4> rest_model(10), model(10);
-  local_to_model(c.skeleton, c.skeleton.rest_pose(), rest_model);
+  std::vector<glm::mat4> model(10);
   Pose pose;
   std::size_t i = 0;
   std::int64_t sweeps = 0, reached = 0;
   for (auto _ : state) {
-    pose = c.skeleton.rest_pose();
-    model = rest_model;
-    const IkResult r = solve(c.skeleton, IkChain{c.chain}, c.targets[i++ % c.targets.size()], settings, pose, model);
+    const IkResult r = chain10_solve(solve, i++, pose, model);
     sweeps += r.iterations;
     reached += r.reached ? 1 : 0;
     benchmark::DoNotOptimize(pose.rotation.data());
@@ -180,23 +95,9 @@ BENCHMARK(BM_IkJacobianTransposeWolovich1984_Chain10)->Unit(benchmark::kMicrosec
 BENCHMARK(BM_IkDlsWampler1986_Chain10)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_IkSdlsBuss2005_Chain10)->Unit(benchmark::kMicrosecond);
 
-constexpr std::array<int, 3> kLeg = {0, 1, 2};
-
 void BM_IkTwoBone(benchmark::State& state) {
-  RawSkeleton raw;
-  raw.joints.resize(3);
-  raw.joints[1].parent = 0;
-  raw.joints[1].rest.translation = glm::vec3(0, -0.45F, 0);
-  raw.joints[1].rest.rotation = glm::angleAxis(0.2F, glm::vec3(1, 0, 0));
-  raw.joints[2].parent = 1;
-  raw.joints[2].rest.translation = glm::vec3(0, -0.4F, 0);
-  const Skeleton s = Skeleton::build(raw).value();
-  std::vector<glm::vec3> targets;
-  Pcg32 rng(2);
-  while (targets.size() < 200) {
-    const glm::vec3 p(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
-    if (glm::length(p) < 0.8F && glm::length(p) > 0.1F) targets.push_back(p);
-  }
+  const Skeleton& s = leg().skeleton;
+  const std::vector<glm::vec3>& targets = leg().targets;
   std::vector<glm::mat4> rest_model(3), model(3);
   local_to_model(s, s.rest_pose(), rest_model);
   Pose pose;

@@ -14,7 +14,14 @@
 #include "curve_fixtures.h"
 #include "kinema/particles/integrate.h"
 #include "kinema/particles/scene_json.h"
+#include "kinema/skeleton/ik_ccd_wang1991.h"
+#include "kinema/skeleton/ik_dls_wampler1986.h"
+#include "kinema/skeleton/ik_fabrik_aristidou2011.h"
+#include "kinema/skeleton/ik_jacobian_transpose_wolovich1984.h"
+#include "kinema/skeleton/ik_sdls_buss2005.h"
+#include "kinema/skeleton/ik_two_bone.h"
 #include "particles_fixtures.h"
+#include "skeleton_fixtures.h"
 #include "surface_fixtures.h"
 #include "kinema/surface/particle_surface.h"
 
@@ -156,7 +163,73 @@ double surface_mesh(int voxel_tenths) {
 
 }  // namespace
 
+// Skeletons (bench/skeleton_fixtures.h): `reps` local-to-model passes over 1000 humanoids of 64 joints.
+double skeleton_local_to_model(int reps) {
+  static const skeleton::Skeleton s = bench::humanoid64();
+  static std::vector<skeleton::Pose> poses(1000, s.rest_pose());
+  static std::vector<glm::mat4> model(1000 * s.joint_count());
+  for (int r = 0; r < reps; ++r) {
+    for (std::size_t k = 0; k < poses.size(); ++k) {
+      skeleton::local_to_model(s, poses[k], std::span<glm::mat4>(model).subspan(k * s.joint_count(), s.joint_count()));
+    }
+  }
+  return model[77][3].x;
+}
+
+// `reps` skinnings of the 100 000-vertex skin, positions only, one thread: 0 linear, 1 dual quaternion.
+double skeleton_skin(int method, int reps) {
+  static const std::vector<glm::mat4> matrices = [] {
+    const skeleton::Skeleton s = bench::humanoid64();
+    skeleton::Pose pose = s.rest_pose();
+    for (auto& q : pose.rotation) q = glm::normalize(q * glm::angleAxis(0.3F, glm::vec3(0, 0, 1)));
+    std::vector<glm::mat4> model(s.joint_count()), m(64);
+    skeleton::local_to_model(s, pose, model);
+    skeleton::skinning_matrices(bench::big_skin(), model, m);
+    return m;
+  }();
+  static std::vector<float> positions(3 * bench::big_skin().vertex_count());
+  for (int r = 0; r < reps; ++r) {
+    skeleton::skin_vertices(bench::big_skin(), method == 0 ? skeleton::SkinningMethod::LinearBlend : skeleton::SkinningMethod::DualQuaternionKavan2007,
+                            matrices, positions);
+  }
+  return positions[3000];
+}
+int skeleton_skin_vertices() { return static_cast<int>(bench::big_skin().vertex_count()); }
+
+// `solves` solves of the 10-joint chain by solver k (0 CCD, 1 FABRIK, 2 Jacobian transpose, 3 DLS,
+// 4 SDLS): the sweeps they took in all.
+double skeleton_ik(int k, int solves) {
+  static const bench::Solver solvers[] = {&skeleton::solve_ccd_wang1991, &skeleton::solve_fabrik_aristidou2011,
+                                          &skeleton::solve_jacobian_transpose_wolovich1984, &skeleton::solve_dls_wampler1986,
+                                          &skeleton::solve_sdls_buss2005};
+  skeleton::Pose pose;
+  std::vector<glm::mat4> model(10);
+  double sweeps = 0.0;
+  for (int i = 0; i < solves; ++i) sweeps += bench::chain10_solve(solvers[k], static_cast<std::size_t>(i), pose, model).iterations;
+  return sweeps;
+}
+
+double skeleton_two_bone(int solves) {
+  const bench::LegCase& c = bench::leg();
+  std::vector<glm::mat4> rest(3), model(3);
+  skeleton::local_to_model(c.skeleton, c.skeleton.rest_pose(), rest);
+  skeleton::Pose pose;
+  double s = 0.0;
+  for (int i = 0; i < solves; ++i) {
+    pose = c.skeleton.rest_pose();
+    model = rest;
+    s += skeleton::solve_two_bone(c.skeleton, skeleton::IkChain{bench::kLeg}, c.targets[static_cast<std::size_t>(i) % c.targets.size()],
+                                  skeleton::TwoBoneSettings{}, pose, model).error;
+  }
+  return s;
+}
+
 EMSCRIPTEN_BINDINGS(kinema_bench) {
+  emscripten::function("benchSkeletonLocalToModel", &skeleton_local_to_model);
+  emscripten::function("benchSkeletonSkin", &skeleton_skin);
+  emscripten::function("benchSkeletonSkinVertices", &skeleton_skin_vertices);
+  emscripten::function("benchSkeletonIk", &skeleton_ik);
+  emscripten::function("benchSkeletonTwoBone", &skeleton_two_bone);
   emscripten::function("benchSurfaceSetup", &surface_setup);
   emscripten::function("benchSurfaceMesh", &surface_mesh);
   emscripten::function("benchGravitySetup", &gravity_setup);
