@@ -36,36 +36,42 @@ Status validate_chain(const Skeleton& skeleton, const IkChain& chain) {
 }
 
 glm::quat rotation_between(const glm::vec3& from, const glm::vec3& to) noexcept {
-  const float lf = glm::length(from), lt = glm::length(to);
-  if (!(lf > 0.0F) || !(lt > 0.0F)) return glm::quat(1.0F, 0.0F, 0.0F, 0.0F);
-  const glm::vec3 a = from / lf, b = to / lt;
-  const float d = glm::dot(a, b);
-  if (d < -0.999999F) {
+  // The half-way quaternion (|a| |b| + a.b, a x b), normalised: no trigonometry, two square roots.
+  const float ab = std::sqrt(glm::dot(from, from) * glm::dot(to, to));
+  if (!(ab > 0.0F)) return glm::quat(1.0F, 0.0F, 0.0F, 0.0F);
+  const float d = glm::dot(from, to);
+  if (d < -0.999999F * ab) {
     // Opposite: half a turn about any perpendicular axis.
+    const glm::vec3 a = glm::normalize(from);
     glm::vec3 axis = glm::cross(glm::vec3(1, 0, 0), a);
     if (glm::dot(axis, axis) < 1e-6F) axis = glm::cross(glm::vec3(0, 1, 0), a);
     return portable::angle_axis(3.14159265358979F, glm::normalize(axis));
   }
-  // The half-way quaternion: (1 + d, a x b) normalised, no trigonometry.
-  const glm::vec3 c = glm::cross(a, b);
-  return glm::normalize(glm::quat(1.0F + d, c.x, c.y, c.z));
+  const glm::vec3 c = glm::cross(from, to);
+  return glm::normalize(glm::quat(ab + d, c.x, c.y, c.z));
 }
 
 glm::quat model_rotation(std::span<const glm::mat4> model, int joint) noexcept {
   return decompose(model[static_cast<std::size_t>(joint)]).rotation;
 }
 
+glm::quat turned_local(const Skeleton& skeleton, int joint, const glm::quat& parent_rotation, const glm::quat& local, const glm::quat& turn,
+                       const JointLimit* limit) noexcept {
+  glm::quat t = turn;
+  if (limit != nullptr && limit->stiffness > 0.0F) t = portable::slerp(glm::quat(1.0F, 0.0F, 0.0F, 0.0F), turn, 1.0F - limit->stiffness);
+  // The turn seen from the parent's frame.
+  glm::quat out = glm::normalize(glm::conjugate(parent_rotation) * t * parent_rotation * local);
+  if (limit != nullptr) out = clamp_to_limit(*limit, skeleton.rest_pose().rotation[static_cast<std::size_t>(joint)], out);
+  return out;
+}
+
 void rotate_in_model_space(const Skeleton& skeleton, int joint, const glm::quat& turn, Pose& pose, std::span<glm::mat4> model,
                            const JointLimit* limit) noexcept {
   const auto j = static_cast<std::size_t>(joint);
   const int p = skeleton.parents()[j];
-  glm::quat t = turn;
-  if (limit != nullptr && limit->stiffness > 0.0F) t = portable::slerp(glm::quat(1.0F, 0.0F, 0.0F, 0.0F), turn, 1.0F - limit->stiffness);
-  // The parent's model rotation (its matrix without scale): the turn seen from the parent's frame.
+  // The parent's model rotation: its matrix without scale.
   const glm::quat parent = p < 0 ? glm::quat(1.0F, 0.0F, 0.0F, 0.0F) : model_rotation(model, p);
-  glm::quat local = glm::normalize(glm::inverse(parent) * t * parent * pose.rotation[j]);
-  if (limit != nullptr) local = clamp_to_limit(*limit, skeleton.rest_pose().rotation[j], local);
-  pose.rotation[j] = local;
+  pose.rotation[j] = turned_local(skeleton, joint, parent, pose.rotation[j], turn, limit);
   local_to_model(skeleton, pose, joint, model);
 }
 

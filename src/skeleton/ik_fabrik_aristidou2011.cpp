@@ -7,6 +7,7 @@
 #include <cmath>
 #include <vector>
 
+#include "ik_chain_state.h"
 #include "kinema/core/portable_math.h"
 
 namespace kinema::skeleton {
@@ -27,16 +28,11 @@ void reach_once(glm::vec3* p, const float* d, std::size_t n, const glm::vec3& ro
 }
 
 // Positions to rotations, from the root out: each joint turned so that its bone points at its
-// child's new position, then the positions the pose really has.
-void to_rotations(const Skeleton& skeleton, const IkChain& chain, glm::vec3* p, Pose& pose, std::span<glm::mat4> model) noexcept {
-  const std::size_t n = chain.joints.size();
-  for (std::size_t i = 0; i + 1 < n; ++i) {
-    const auto j = static_cast<std::size_t>(chain.joints[i]);
-    const glm::vec3 origin(model[j][3]);
-    const glm::vec3 child(model[static_cast<std::size_t>(chain.joints[i + 1])][3]);
-    rotate_in_model_space(skeleton, chain.joints[i], rotation_between(child - origin, p[i + 1] - origin), pose, model);
-  }
-  for (std::size_t i = 0; i < n; ++i) p[i] = glm::vec3(model[static_cast<std::size_t>(chain.joints[i])][3]);
+// child's new position (on the chain's own rotations), then the pose and its model matrices.
+void to_rotations(const Skeleton& skeleton, const IkChain& chain, const glm::vec3* p, Pose& pose, std::span<glm::mat4> model) noexcept {
+  detail::ChainState c(skeleton, chain, pose, model);
+  c.point_bones(p);
+  c.store(pose, model);
 }
 
 constexpr float kHalfTurn = 3.14159265358979F;

@@ -82,6 +82,12 @@ glm::quat rotation_between(const glm::vec3& from, const glm::vec3& to) noexcept;
 /// The model rotation of joint `joint` (its model matrix without scale).
 glm::quat model_rotation(std::span<const glm::mat4> model, int joint) noexcept;
 
+/// The local rotation of joint `joint` (now `local`, under a parent whose model rotation is
+/// `parent_rotation`) after a model-space `turn` about its origin, less the limit's stiffness and
+/// clamped to the limit (when given): what every solver's turn of a joint comes down to.
+glm::quat turned_local(const Skeleton& skeleton, int joint, const glm::quat& parent_rotation, const glm::quat& local, const glm::quat& turn,
+                       const JointLimit* limit) noexcept;
+
 /// Turns joint `joint` of the pose by the model-space rotation `turn` about its own origin, less its
 /// limit's stiffness and clamped to the limit (when given), then brings the model matrices of its
 /// subtree up to date. The parent's model matrix must be current.

@@ -1,0 +1,145 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: Kinema contributors
+#pragma once
+// The position solvers' working copy of a chain (internal): each chain joint's model position and
+// rotation and its local rotation, so that a turn of one joint updates the joints after it by
+// quaternion products along the chain alone, instead of decomposing matrices and recomputing the
+// whole subtree's model matrices after every turn. store() writes the local rotations back into the
+// pose and brings the model matrices up to date once.
+//
+// The offsets from joint to joint are measured once in each joint's rotated frame, so scale on the
+// chain is kept as long as it is uniform (a non-uniform scale above a turning joint would shear, which
+// decompose() cannot represent either).
+#include <array>
+#include <span>
+#include <vector>
+
+#include "kinema/skeleton/ik.h"
+#include "kinema/skeleton/pose.h"
+
+namespace kinema::skeleton::detail {
+
+class ChainState {
+ public:
+  /// Reads the chain's joints from `pose` and `model` (which must be current).
+  ChainState(const Skeleton& skeleton, const IkChain& chain, const Pose& pose, std::span<const glm::mat4> model)
+      : skeleton_(skeleton), chain_(chain), n_(chain.joints.size()) {
+    if (n_ > kInline) {
+      heap_p_.resize(3 * n_);
+      heap_q_.resize(2 * n_);
+    }
+    p_ = n_ > kInline ? heap_p_.data() : inline_p_.data();
+    o_ = p_ + n_;
+    f_ = o_ + n_;
+    r_ = n_ > kInline ? heap_q_.data() : inline_q_.data();
+    local_ = r_ + n_;
+    const int parent = skeleton.parents()[static_cast<std::size_t>(chain.joints[0])];
+    parent_ = parent < 0 ? glm::quat(1.0F, 0.0F, 0.0F, 0.0F) : model_rotation(model, parent);
+    for (std::size_t i = 0; i < n_; ++i) {
+      const auto j = static_cast<std::size_t>(chain.joints[i]);
+      p_[i] = glm::vec3(model[j][3]);
+      r_[i] = model_rotation(model, chain.joints[i]);
+      local_[i] = pose.rotation[j];
+      if (i > 0) o_[i] = glm::inverse(r_[i - 1]) * (p_[i] - p_[i - 1]);
+    }
+  }
+
+  [[nodiscard]] std::size_t size() const noexcept { return n_; }
+  [[nodiscard]] const glm::vec3& position(std::size_t i) const noexcept { return p_[i]; }
+  [[nodiscard]] const glm::quat& rotation(std::size_t i) const noexcept { return r_[i]; }
+  [[nodiscard]] const glm::quat& local(std::size_t i) const noexcept { return local_[i]; }
+  [[nodiscard]] const glm::vec3& effector() const noexcept { return p_[n_ - 1]; }
+  /// The model rotation of joint i's parent.
+  [[nodiscard]] glm::quat parent_rotation(std::size_t i) const noexcept { return i == 0 ? parent_ : r_[i - 1]; }
+  /// Joint i's bone (to joint i + 1) in model space.
+  [[nodiscard]] glm::vec3 bone(std::size_t i) const noexcept { return r_[i] * o_[i + 1]; }
+
+  /// Turns joint i by the model-space rotation `turn` about its origin (less its limit's stiffness,
+  /// clamped to its limit), and moves the joints after it.
+  void turn(std::size_t i, const glm::quat& turn) noexcept {
+    set_local(i, local_after(i, turn));
+    follow(i);
+  }
+
+  /// Turns joint i as turn() does but moves only `point` (a position moved by joint i, the effector)
+  /// with it: the joints after i keep stale positions and rotations until follow(). CCD's sweep from
+  /// the tip to the root needs nothing else, since a turn never moves the joints before it.
+  void turn_carrying(std::size_t i, const glm::quat& turn, glm::vec3& point) noexcept {
+    const JointLimit* limit = chain_.limit(i);
+    if (limit == nullptr || (limit->kind == JointLimit::Kind::Free && !(limit->stiffness > 0.0F))) {
+      // Free: the model rotation turns by `turn` itself, and the local one follows from it (two
+      // quaternion products instead of four).
+      r_[i] = glm::normalize(turn * r_[i]);
+      local_[i] = glm::conjugate(parent_rotation(i)) * r_[i];
+      point = p_[i] + turn * (point - p_[i]);
+      return;
+    }
+    const glm::quat before = r_[i];
+    set_local(i, local_after(i, turn));
+    point = p_[i] + (r_[i] * glm::conjugate(before)) * (point - p_[i]);
+  }
+
+  /// The local rotation turning joint i by `turn` would give it (stiffness and limit applied).
+  [[nodiscard]] glm::quat local_after(std::size_t i, const glm::quat& turn) const noexcept;
+
+  /// Sets joint i's local rotation without moving the joints after it (follow() does).
+  void set_local(std::size_t i, const glm::quat& local) noexcept {
+    local_[i] = local;
+    r_[i] = glm::normalize(parent_rotation(i) * local);
+  }
+  /// The joints after joint i, by their offsets, from joint i's rotation.
+  void follow(std::size_t i) noexcept {
+    for (std::size_t k = i + 1; k < n_; ++k) {
+      p_[k] = p_[k - 1] + r_[k - 1] * o_[k];
+      r_[k] = glm::normalize(r_[k - 1] * local_[k]);  // kept unit: conjugates stand for inverses
+    }
+  }
+
+  /// Turns every joint, root first, by the shortest rotation that points its bone at wanted[i + 1]
+  /// (FABRIK's positions back to rotations, on a chain without limits): one pass, each joint's
+  /// rotation from its parent's new one, so that each keeps its twist.
+  void point_bones(const glm::vec3* wanted) noexcept {
+    for (std::size_t i = 0; i + 1 < n_; ++i) {
+      if (i > 0) {
+        p_[i] = p_[i - 1] + r_[i - 1] * o_[i];
+        r_[i] = glm::normalize(r_[i - 1] * local_[i]);
+      }
+      const glm::quat turn = rotation_between(r_[i] * o_[i + 1], wanted[i + 1] - p_[i]);
+      r_[i] = glm::normalize(turn * r_[i]);
+      local_[i] = glm::conjugate(parent_rotation(i)) * r_[i];
+    }
+    follow(n_ - 2);
+  }
+
+  /// The chain's local rotations into the pose, and the model matrices of its subtree.
+  void store(Pose& pose, std::span<glm::mat4> model) const noexcept {
+    for (std::size_t i = 0; i < n_; ++i) pose.rotation[static_cast<std::size_t>(chain_.joints[i])] = glm::normalize(local_[i]);
+    local_to_model(skeleton_, pose, chain_.joints[0], model);
+  }
+
+ private:
+  static constexpr std::size_t kInline = 32;
+  const Skeleton& skeleton_;
+  const IkChain& chain_;
+  std::size_t n_;
+  glm::quat parent_{1.0F, 0.0F, 0.0F, 0.0F};
+  std::array<glm::vec3, 3 * kInline> inline_p_;
+  std::array<glm::quat, 2 * kInline> inline_q_;
+  std::vector<glm::vec3> heap_p_;
+  std::vector<glm::quat> heap_q_;
+  glm::vec3* p_ = nullptr;  // positions
+  glm::vec3* o_ = nullptr;  // o_[i]: joint i's offset from joint i - 1, in joint i - 1's rotated frame
+  glm::vec3* f_ = nullptr;  // spare (FABRIK's positions)
+  glm::quat* r_ = nullptr;  // model rotations
+  glm::quat* local_ = nullptr;
+
+ public:
+  /// Scratch positions, one per joint (FABRIK's targets for each joint).
+  [[nodiscard]] glm::vec3* scratch() noexcept { return f_; }
+};
+
+inline glm::quat ChainState::local_after(std::size_t i, const glm::quat& turn) const noexcept {
+  return turned_local(skeleton_, chain_.joints[i], parent_rotation(i), local_[i], turn, chain_.limit(i));
+}
+
+}  // namespace kinema::skeleton::detail
