@@ -11,6 +11,7 @@
 // chain is kept as long as it is uniform (a non-uniform scale above a turning joint would shear, which
 // decompose() cannot represent either).
 #include <array>
+#include <new>
 #include <span>
 #include <vector>
 
@@ -33,14 +34,15 @@ class ChainState {
     f_ = o_ + n_;
     r_ = n_ > kInline ? heap_q_.data() : inline_q_.data();
     local_ = r_ + n_;
+    // One decomposition (the chain's parent); the chain's rotations are products of its locals.
     const int parent = skeleton.parents()[static_cast<std::size_t>(chain.joints[0])];
     parent_ = parent < 0 ? glm::quat(1.0F, 0.0F, 0.0F, 0.0F) : model_rotation(model, parent);
     for (std::size_t i = 0; i < n_; ++i) {
       const auto j = static_cast<std::size_t>(chain.joints[i]);
       p_[i] = glm::vec3(model[j][3]);
-      r_[i] = model_rotation(model, chain.joints[i]);
       local_[i] = pose.rotation[j];
-      if (i > 0) o_[i] = glm::inverse(r_[i - 1]) * (p_[i] - p_[i - 1]);
+      r_[i] = glm::normalize(parent_rotation(i) * local_[i]);
+      if (i > 0) o_[i] = glm::conjugate(r_[i - 1]) * (p_[i] - p_[i - 1]);
     }
   }
 
@@ -58,6 +60,14 @@ class ChainState {
   /// clamped to its limit), and moves the joints after it.
   void turn(std::size_t i, const glm::quat& turn) noexcept {
     set_local(i, local_after(i, turn));
+    follow(i);
+  }
+
+  /// Turns joint i by `turn` ignoring its limit and stiffness (two-bone IK applies them at the end),
+  /// and moves the joints after it.
+  void turn_free(std::size_t i, const glm::quat& turn) noexcept {
+    r_[i] = glm::normalize(turn * r_[i]);
+    local_[i] = glm::conjugate(parent_rotation(i)) * r_[i];
     follow(i);
   }
 
@@ -119,12 +129,19 @@ class ChainState {
 
  private:
   static constexpr std::size_t kInline = 32;
+  // Storage for chains up to kInline joints that is not zeroed on construction (GLM's constructors
+  // zero every vector and quaternion, which for 32 joints costs more than a two-bone solve).
+  template <class T, std::size_t N>
+  struct Uninitialised {
+    alignas(T) unsigned char bytes[sizeof(T) * N];
+    T* data() noexcept { return std::launder(reinterpret_cast<T*>(bytes)); }
+  };
   const Skeleton& skeleton_;
   const IkChain& chain_;
   std::size_t n_;
   glm::quat parent_{1.0F, 0.0F, 0.0F, 0.0F};
-  std::array<glm::vec3, 3 * kInline> inline_p_;
-  std::array<glm::quat, 2 * kInline> inline_q_;
+  Uninitialised<glm::vec3, 3 * kInline> inline_p_;
+  Uninitialised<glm::quat, 2 * kInline> inline_q_;
   std::vector<glm::vec3> heap_p_;
   std::vector<glm::quat> heap_q_;
   glm::vec3* p_ = nullptr;  // positions

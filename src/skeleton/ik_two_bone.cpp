@@ -5,10 +5,22 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ik_chain_state.h"
 #include "kinema/core/portable_math.h"
 #include "kinema/skeleton/pose.h"
 
 namespace kinema::skeleton {
+namespace {
+
+// The rotation by the angle between u and v about `axis` (both perpendicular to it), the short way;
+// half a turn about the axis when they are opposite (rotation_between would pick any axis).
+glm::quat turn_about(const glm::vec3& u, const glm::vec3& v, const glm::vec3& axis) noexcept {
+  const float uv = std::sqrt(glm::dot(u, u) * glm::dot(v, v));
+  if (glm::dot(u, v) < -0.999999F * uv) return glm::quat(0.0F, axis.x, axis.y, axis.z);
+  return rotation_between(u, v);
+}
+
+}  // namespace
 
 float soft_reach(float distance, float reach, float soften) noexcept {
   const float start = std::clamp(soften, 0.0F, 1.0F) * reach;
@@ -22,58 +34,65 @@ IkResult solve_two_bone(const Skeleton& skeleton, const IkChain& chain, const Ik
                         std::span<glm::mat4> model) noexcept {
   IkResult r;
   r.iterations = 1;
-  const int start = chain.joints[0], mid = chain.joints[1];
-  const auto s = static_cast<std::size_t>(start), m = static_cast<std::size_t>(mid), e = static_cast<std::size_t>(chain.joints[2]);
+  detail::ChainState c(skeleton, chain, pose, model);
   const glm::vec3 target = goal.position;
-  const glm::quat start_before = pose.rotation[s], mid_before = pose.rotation[m];
-  const glm::vec3 ps(model[s][3]);
-  glm::vec3 pm(model[m][3]), pe(model[e][3]);
-  const float a = glm::length(pm - ps), b = glm::length(pe - pm);
+  const glm::vec3 ps = c.position(0);
+  const float a = glm::length(c.position(1) - ps), b = glm::length(c.position(2) - c.position(1));
   const glm::vec3 to_target = target - ps;
   const float distance = glm::length(to_target);
   // The distance aimed for: within [|a - b|, a + b], softened near full reach.
-  const float c = std::clamp(soft_reach(distance, a + b, settings.soften), std::abs(a - b), a + b);
-  // 1. The middle joint's bend: the angle at mid between its two bones by the law of cosines.
-  const glm::vec3 u = ps - pm, v = pe - pm;
-  const float current = portable::acos(std::clamp(glm::dot(u, v) / (a * b), -1.0F, 1.0F));
-  const float wanted = portable::acos(std::clamp((a * a + b * b - c * c) / (2.0F * a * b), -1.0F, 1.0F));
+  const float want = std::clamp(soft_reach(distance, a + b, settings.soften), std::abs(a - b), a + b);
+  // 1. The middle joint's bend, by the law of cosines: turn it by (wanted - current) angle between
+  //    its two bones, from their cosines and sines alone (no inverse trigonometry).
+  const glm::vec3 u = ps - c.position(1), v = c.position(2) - c.position(1);
+  // In double: near full extension the sines are small differences of nearly equal numbers. The
+  // current angle's sine from the cross product (accurate for small angles), the wanted one's from
+  // its cosine.
+  const double ad = a, bd = b, wd = want;
+  const double cos_now = std::clamp(static_cast<double>(glm::dot(u, v)) / (ad * bd), -1.0, 1.0);
+  const double sin_now = std::min(1.0, static_cast<double>(glm::length(glm::cross(u, v))) / (ad * bd));
+  const double cos_want = std::clamp((ad * ad + bd * bd - wd * wd) / (2.0 * ad * bd), -1.0, 1.0);
+  const double sin_want = std::sqrt((1.0 - cos_want) * (1.0 + cos_want));
+  const double cos_d = std::clamp(cos_want * cos_now + sin_want * sin_now, -1.0, 1.0);
+  const double sin_d = sin_want * cos_now - cos_want * sin_now;
   glm::vec3 axis = glm::cross(u, v);
   if (glm::dot(axis, axis) < 1e-12F * a * a * b * b) axis = glm::cross(u, settings.pole);  // straight: bend towards the pole
   if (glm::dot(axis, axis) < 1e-12F) axis = glm::cross(u, glm::vec3(0, 0, 1)) + glm::cross(u, glm::vec3(0, 1, 0)) * 0.5F;
   axis = glm::normalize(axis);
-  // Turning mid about axis by (current - wanted) opens (or closes) the angle from u to v.
-  rotate_in_model_space(skeleton, mid, portable::angle_axis(wanted - current, axis), pose, model);
-  // 2. The start joint points the end at the target.
-  pe = glm::vec3(model[e][3]);
-  if (distance > 0.0F) rotate_in_model_space(skeleton, start, rotation_between(pe - ps, to_target), pose, model);
-  // 3. About the start-target axis: the middle joint into the pole's half plane, then the twist.
+  // Turning the middle joint about axis by d opens (or closes) the angle from u to v; its half angle.
+  // For small turns the half angle's sine from sin d (1 - cos d would lose it to rounding).
+  const double hc = std::sqrt(0.5 * (1.0 + cos_d));
+  const double hs = cos_d > 0.0 ? sin_d / (2.0 * hc) : std::sqrt(0.5 * (1.0 - cos_d)) * (sin_d < 0.0 ? -1.0 : 1.0);
+  const auto half_cos = static_cast<float>(hc), half_sin = static_cast<float>(hs);
+  c.turn_free(1, glm::quat(half_cos, axis.x * half_sin, axis.y * half_sin, axis.z * half_sin));
   if (distance > 0.0F) {
+    // 2. The start joint points the end at the target.
+    c.turn_free(0, rotation_between(c.position(2) - ps, to_target));
+    // 3. About the start-target axis: the middle joint into the pole's half plane, then the twist.
     const glm::vec3 n = to_target / distance;
-    pm = glm::vec3(model[m][3]);
-    const glm::vec3 mid_off = (pm - ps) - glm::dot(pm - ps, n) * n;
+    const glm::vec3 pm = c.position(1) - ps;
+    const glm::vec3 mid_off = pm - glm::dot(pm, n) * n;
     const glm::vec3 pole_off = settings.pole - glm::dot(settings.pole, n) * n;
-    float angle = settings.twist;
-    if (glm::dot(mid_off, mid_off) > 1e-12F && glm::dot(pole_off, pole_off) > 1e-12F) {
-      const glm::vec3 x = glm::normalize(mid_off), y = glm::normalize(pole_off);
-      angle += portable::atan2(glm::dot(glm::cross(x, y), n), glm::dot(x, y));
-    }
-    if (angle != 0.0F) rotate_in_model_space(skeleton, start, portable::angle_axis(angle, n), pose, model);
-    // The turn about the axis moves the end by float rounding only: aim once more (a correction
-    // of about 1e-7 rad) so that reachable targets are met to 1e-6 m.
-    pe = glm::vec3(model[e][3]);
-    rotate_in_model_space(skeleton, start, rotation_between(pe - ps, to_target), pose, model);
+    glm::quat spin(1.0F, 0.0F, 0.0F, 0.0F);
+    if (glm::dot(mid_off, mid_off) > 1e-12F && glm::dot(pole_off, pole_off) > 1e-12F) spin = turn_about(mid_off, pole_off, n);
+    if (settings.twist != 0.0F) spin = portable::angle_axis(settings.twist, n) * spin;
+    c.turn_free(0, spin);
+    // The turn about the axis moves the end by float rounding only: aim once more (a correction of
+    // about 1e-7 rad) so that reachable targets are met to 1e-6 m.
+    c.turn_free(0, rotation_between(c.position(2) - ps, to_target));
   }
   // Stiffness keeps part of each joint's old rotation; limits clamp what is left.
   if (!chain.limits.empty()) {
-    const glm::quat before[2] = {start_before, mid_before};
     for (std::size_t k = 0; k < 2; ++k) {
       const JointLimit& limit = chain.limits[k];
       const auto j = static_cast<std::size_t>(chain.joints[k]);
-      if (limit.stiffness > 0.0F) pose.rotation[j] = glm::normalize(portable::slerp(before[k], pose.rotation[j], 1.0F - limit.stiffness));
-      pose.rotation[j] = clamp_to_limit(limit, skeleton.rest_pose().rotation[j], pose.rotation[j]);
+      glm::quat q = c.local(k);
+      if (limit.stiffness > 0.0F) q = glm::normalize(portable::slerp(pose.rotation[j], q, 1.0F - limit.stiffness));
+      c.set_local(k, clamp_to_limit(limit, skeleton.rest_pose().rotation[j], q));
+      c.follow(k);
     }
-    local_to_model(skeleton, pose, start, model);
   }
+  c.store(pose, model);
   orient_effector(skeleton, chain, goal, pose, model);
   IkSettings measured;
   measured.tolerance = settings.tolerance;
