@@ -154,6 +154,9 @@ CLI::App* add_convert_command(CLI::App& app, ConvertOptions& o) {
       "clip.json -> out.gltf|out.glb writes the clip as a glTF animation (translation, rotation, scale and\n"
       "weights tracks; STEP, LINEAR or CUBICSPLINE where exact, otherwise baked at --bake-fps).\n"
       "in.gltf|in.glb -> clip.json writes one animation (--clip NAME when the file has several).\n"
+      "in.gltf|in.glb -> out.gltf|out.glb rewrites the file's nodes, skins (joints, inverse bind matrices),\n"
+      "skinned meshes (positions, normals, indices, joints, weights) and animations: skins round-trip;\n"
+      "materials, textures and meshes without a skin are not kept.\n"
       "Files are written atomically: a failed conversion leaves any earlier output untouched.");
   cmd->add_option("input", o.input, "input file")->required();
   cmd->add_option("output", o.output, "output file")->required();
@@ -202,7 +205,17 @@ int run_convert_command(const ConvertOptions& o) {
     if (!ok) return error("convert", ok.error().message);
     return 0;
   }
-  return error("convert", "converts a clip .json to .gltf/.glb or a .gltf/.glb to a clip .json, not " + o.input + " to " + o.output);
+  if (is_gltf(o.input) && is_gltf(o.output)) {
+    // glTF to glTF (.gltf to .glb, say): nodes, skins, skinned meshes and animations, kept.
+    auto file = anim::read_gltf(o.input);
+    if (!file) return error("convert", file.error().message);
+    auto warnings = anim::write_gltf(o.output, *file, {o.bake_fps, false});
+    if (!warnings) return error("convert", warnings.error().message);
+    for (const auto& w : *warnings) std::cerr << "kinema convert: warning: " << w << "\n";
+    return 0;
+  }
+  return error("convert", "converts a clip .json to .gltf/.glb, a .gltf/.glb to a clip .json or to .gltf/.glb, not " + o.input + " to " +
+                              o.output);
 }
 
 }  // namespace kinema::cli

@@ -577,6 +577,28 @@ struct BufferBuilder {
   Model& model;
   std::vector<unsigned char>& data() { return model.buffers[0].data; }
 
+  // An accessor over raw values of any component type (indices, joints), without bounds.
+  template <class T>
+  int add_raw(const std::vector<T>& values, int component_type, int type) {
+    auto& d = data();
+    while (d.size() % 4 != 0) d.push_back(0);
+    tinygltf::BufferView view;
+    view.buffer = 0;
+    view.byteOffset = d.size();
+    view.byteLength = values.size() * sizeof(T);
+    const std::size_t at = d.size();
+    d.resize(at + values.size() * sizeof(T));
+    std::memcpy(d.data() + at, values.data(), values.size() * sizeof(T));
+    model.bufferViews.push_back(view);
+    tinygltf::Accessor acc;
+    acc.bufferView = static_cast<int>(model.bufferViews.size() - 1);
+    acc.componentType = component_type;
+    acc.type = type;
+    acc.count = values.size() / static_cast<std::size_t>(type_components(type));
+    model.accessors.push_back(acc);
+    return static_cast<int>(model.accessors.size() - 1);
+  }
+
   int add(const std::vector<float>& values, int type, bool with_bounds) {
     auto& d = data();
     while (d.size() % 4 != 0) d.push_back(0);
@@ -719,6 +741,56 @@ SamplerData export_track(const Track& track, double fps) {
   return out;
 }
 
+// The clips as glTF animations, each channel on the node node_of(target) gives (-1: skipped).
+void add_animations(Model& model, BufferBuilder& buffers, std::span<const Clip> built, const GltfExportOptions& options,
+                    std::vector<std::string>* warnings, std::map<std::string, int>& weights_of,
+                    const std::function<int(const Target&)>& node_of) {
+  for (std::size_t i = 0; i < built.size(); ++i) {
+    const Clip& clip = built[i];
+    tinygltf::Animation anim;
+    anim.name = clip.name();
+    for (std::size_t t = 0; t < clip.track_count(); ++t) {
+      const Target& target = clip.target(t);
+      const std::string& p = target.property;
+      if (p != "translation" && p != "rotation" && p != "scale" && p != "weights") {
+        if (warnings) warnings->push_back("clip " + clip.name() + ": " + target.node + "/" + p + " is not a glTF node property, skipped");
+        continue;
+      }
+      const std::string name = target.node.empty() ? "node " + std::to_string(target.node_index) : target.node;
+      const Track& track = clip.track(t);
+      const bool shape_ok = (p == "rotation" && track.type() == ValueType::Rotation) ||
+                            ((p == "translation" || p == "scale") && track.components() == 3) ||
+                            (p == "weights" && track.components() == weights_of[name]);
+      if (!shape_ok) {
+        if (warnings) warnings->push_back("clip " + clip.name() + ": " + name + "/" + p + " has the wrong type for glTF, skipped");
+        continue;
+      }
+      if (warnings && (track.before() != Extrapolation::Clamp || track.after() != Extrapolation::Clamp)) {
+        warnings->push_back("clip " + clip.name() + ": " + name + "/" + p + ": glTF clamps outside the keys; " +
+                            "the extrapolation is not exported");
+      }
+      const SamplerData data = export_track(track, options.bake_fps);
+      tinygltf::AnimationSampler sampler;
+      sampler.input = buffers.add(data.input, TINYGLTF_TYPE_SCALAR, true);
+      sampler.output = buffers.add(data.output, p == "weights" ? TINYGLTF_TYPE_SCALAR
+                                                : (p == "rotation" ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3), false);
+      sampler.interpolation = data.interpolation;
+      anim.samplers.push_back(sampler);
+      tinygltf::AnimationChannel channel;
+      channel.sampler = static_cast<int>(anim.samplers.size() - 1);
+      channel.target_node = node_of(target);
+      if (channel.target_node < 0) {
+        if (warnings) warnings->push_back("clip " + clip.name() + ": " + name + "/" + p + " targets no node of the file, skipped");
+        anim.samplers.pop_back();
+        continue;
+      }
+      channel.target_path = p;
+      anim.channels.push_back(channel);
+    }
+    if (!anim.channels.empty()) model.animations.push_back(anim);
+  }
+}
+
 }  // namespace
 
 Result<std::string> gltf_bytes(std::span<const RawClip> clips, const GltfExportOptions& options,
@@ -765,45 +837,9 @@ Result<std::string> gltf_bytes(std::span<const RawClip> clips, const GltfExportO
     model.meshes.push_back(mesh);
     model.nodes[static_cast<std::size_t>(node_of[name])].mesh = static_cast<int>(model.meshes.size() - 1);
   }
-  for (std::size_t i = 0; i < built.size(); ++i) {
-    const Clip& clip = built[i];
-    tinygltf::Animation anim;
-    anim.name = clip.name();
-    for (std::size_t t = 0; t < clip.track_count(); ++t) {
-      const Target& target = clip.target(t);
-      const std::string& p = target.property;
-      if (p != "translation" && p != "rotation" && p != "scale" && p != "weights") {
-        if (warnings) warnings->push_back("clip " + clip.name() + ": " + target.node + "/" + p + " is not a glTF node property, skipped");
-        continue;
-      }
-      const std::string name = target.node.empty() ? "node " + std::to_string(target.node_index) : target.node;
-      const Track& track = clip.track(t);
-      const bool shape_ok = (p == "rotation" && track.type() == ValueType::Rotation) ||
-                            ((p == "translation" || p == "scale") && track.components() == 3) ||
-                            (p == "weights" && track.components() == weights_of[name]);
-      if (!shape_ok) {
-        if (warnings) warnings->push_back("clip " + clip.name() + ": " + name + "/" + p + " has the wrong type for glTF, skipped");
-        continue;
-      }
-      if (warnings && (track.before() != Extrapolation::Clamp || track.after() != Extrapolation::Clamp)) {
-        warnings->push_back("clip " + clip.name() + ": " + name + "/" + p + ": glTF clamps outside the keys; " +
-                            "the extrapolation is not exported");
-      }
-      const SamplerData data = export_track(track, options.bake_fps);
-      tinygltf::AnimationSampler sampler;
-      sampler.input = buffers.add(data.input, TINYGLTF_TYPE_SCALAR, true);
-      sampler.output = buffers.add(data.output, p == "weights" ? TINYGLTF_TYPE_SCALAR
-                                                : (p == "rotation" ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3), false);
-      sampler.interpolation = data.interpolation;
-      anim.samplers.push_back(sampler);
-      tinygltf::AnimationChannel channel;
-      channel.sampler = static_cast<int>(anim.samplers.size() - 1);
-      channel.target_node = node_of[name];
-      channel.target_path = p;
-      anim.channels.push_back(channel);
-    }
-    if (!anim.channels.empty()) model.animations.push_back(anim);
-  }
+  add_animations(model, buffers, built, options, warnings, weights_of, [&](const Target& target) {
+    return node_of[target.node.empty() ? "node " + std::to_string(target.node_index) : target.node];
+  });
   tinygltf::Scene scene;
   for (std::size_t i = 0; i < model.nodes.size(); ++i) scene.nodes.push_back(static_cast<int>(i));
   model.scenes.push_back(scene);
@@ -817,15 +853,120 @@ Result<std::string> gltf_bytes(std::span<const RawClip> clips, const GltfExportO
   return stream.str();
 }
 
-Result<std::vector<std::string>> write_gltf(const std::string& path, std::span<const RawClip> clips,
-                                            const GltfExportOptions& options) {
+Result<std::string> gltf_bytes(const GltfAnimations& file, const GltfExportOptions& options, std::vector<std::string>* warnings) {
+  Model model;
+  model.asset.version = "2.0";
+  model.asset.generator = "Kinema";
+  model.buffers.resize(1);
+  BufferBuilder buffers{model};
+  const int n = static_cast<int>(file.nodes.size());
+  // Nodes, in the file's order, with their hierarchy and rest transforms.
+  for (const GltfNode& node : file.nodes) {
+    tinygltf::Node out;
+    out.name = node.name;
+    if (node.translation != Vec3(0.0)) out.translation = {node.translation.x, node.translation.y, node.translation.z};
+    if (node.rotation != Quat(1.0, 0.0, 0.0, 0.0)) out.rotation = {node.rotation.x, node.rotation.y, node.rotation.z, node.rotation.w};
+    if (node.scale != Vec3(1.0)) out.scale = {node.scale.x, node.scale.y, node.scale.z};
+    model.nodes.push_back(out);
+  }
+  for (const GltfNode& node : file.nodes) {
+    if (node.parent >= 0 && node.parent < n) model.nodes[static_cast<std::size_t>(node.parent)].children.push_back(node.index);
+  }
+  // Skins: joints, inverse bind matrices (MAT4), the skeleton root.
+  for (const GltfSkin& skin : file.skins) {
+    tinygltf::Skin out;
+    out.name = skin.name;
+    out.joints = skin.joints;
+    out.skeleton = skin.skeleton;
+    std::vector<float> ibm;
+    for (const Mat4& m : skin.inverse_bind) {
+      for (int c = 0; c < 4; ++c) {
+        for (int r = 0; r < 4; ++r) ibm.push_back(static_cast<float>(m[c][r]));
+      }
+    }
+    if (!ibm.empty()) out.inverseBindMatrices = buffers.add(ibm, TINYGLTF_TYPE_MAT4, false);
+    model.skins.push_back(out);
+  }
+  // Skinned meshes: one glTF mesh per source mesh, its primitives in order.
+  std::map<int, int> mesh_of;  // source mesh -> written mesh
+  for (const GltfSkinnedPrimitive& prim : file.skinned_primitives) {
+    if (!mesh_of.count(prim.mesh)) {
+      mesh_of[prim.mesh] = static_cast<int>(model.meshes.size());
+      tinygltf::Mesh mesh;
+      mesh.name = prim.name;
+      model.meshes.push_back(mesh);
+    }
+    tinygltf::Primitive out;
+    out.mode = prim.mode;
+    out.attributes["POSITION"] = buffers.add(prim.positions, TINYGLTF_TYPE_VEC3, true);
+    if (!prim.normals.empty()) out.attributes["NORMAL"] = buffers.add(prim.normals, TINYGLTF_TYPE_VEC3, false);
+    for (std::size_t set = 0; set < prim.joint_sets.size() && set < prim.weight_sets.size(); ++set) {
+      std::vector<std::uint16_t> joints;
+      for (const std::uint32_t j : prim.joint_sets[set]) {
+        if (j > 65535) return fail("meshes " + prim.name + ": joint index " + std::to_string(j) + " does not fit JOINTS_n's unsigned short");
+        joints.push_back(static_cast<std::uint16_t>(j));
+      }
+      out.attributes["JOINTS_" + std::to_string(set)] = buffers.add_raw(joints, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC4);
+      out.attributes["WEIGHTS_" + std::to_string(set)] = buffers.add(prim.weight_sets[set], TINYGLTF_TYPE_VEC4, false);
+    }
+    if (!prim.indices.empty()) out.indices = buffers.add_raw(prim.indices, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR);
+    model.meshes[static_cast<std::size_t>(mesh_of[prim.mesh])].primitives.push_back(out);
+    if (prim.node >= 0 && prim.node < n) {
+      model.nodes[static_cast<std::size_t>(prim.node)].mesh = mesh_of[prim.mesh];
+      model.nodes[static_cast<std::size_t>(prim.node)].skin = prim.skin;
+    }
+  }
+  // Animations, on the nodes their targets name by index (by name when they have none).
+  std::vector<Clip> built;
+  for (const RawClip& raw : file.clips) {
+    auto clip = Clip::build(raw);
+    if (!clip) return tl::unexpected(clip.error().within("clip " + raw.name));
+    built.push_back(std::move(*clip));
+  }
+  std::map<std::string, int> no_morphs;
+  add_animations(model, buffers, built, options, warnings, no_morphs, [&](const Target& target) {
+    if (target.node_index >= 0 && target.node_index < n) return target.node_index;
+    for (int i = 0; i < n; ++i) {
+      if (file.nodes[static_cast<std::size_t>(i)].name == target.node) return i;
+    }
+    return -1;
+  });
+  tinygltf::Scene scene;
+  for (const GltfNode& node : file.nodes) {
+    if (node.parent < 0) scene.nodes.push_back(node.index);
+  }
+  model.scenes.push_back(scene);
+  model.defaultScene = 0;
+  if (model.buffers[0].data.empty()) model.buffers.clear();
+  tinygltf::TinyGLTF writer;
+  std::ostringstream stream;
+  if (!writer.WriteGltfSceneToStream(&model, stream, !options.binary, options.binary)) return fail("tinygltf could not write the file");
+  return stream.str();
+}
+
+namespace {
+
+// Writes what gltf_bytes(what, ...) makes to `path` atomically, binary for .glb; the warnings.
+template <class What>
+Result<std::vector<std::string>> write_gltf_bytes(const std::string& path, const What& what, const GltfExportOptions& options) {
   std::vector<std::string> warnings;
   GltfExportOptions o = options;
   if (ends_with(path, ".glb")) o.binary = true;
-  auto bytes = gltf_bytes(clips, o, &warnings);
+  auto bytes = gltf_bytes(what, o, &warnings);
   if (!bytes) return tl::unexpected(bytes.error().within(path));
   if (auto ok = write_file_atomically(path, *bytes); !ok) return tl::unexpected(ok.error());
   return warnings;
+}
+
+}  // namespace
+
+Result<std::vector<std::string>> write_gltf(const std::string& path, const GltfAnimations& file, const GltfExportOptions& options) {
+  return write_gltf_bytes(path, file, options);
+}
+
+Result<std::vector<std::string>> write_gltf(const std::string& path, std::span<const RawClip> clips,
+                                            const GltfExportOptions& options) {
+  return write_gltf_bytes(path, clips, options);
 }
 
 }  // namespace kinema::anim

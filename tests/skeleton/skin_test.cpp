@@ -330,3 +330,66 @@ TEST(GltfCharacter, NamesTheAccessorOfAMalformedSkin) {
 
 }  // namespace
 }  // namespace kinema::skeleton
+
+namespace kinema::skeleton {
+namespace {
+
+// Skins round-trip: a skinned file written back by anim::write_gltf (here: gltf_bytes, in memory) and
+// read again gives the same skeleton, skins and clips, so the same posed vertices within float
+// rounding (rotation keys are written normalised, as Kinema samples them, and normalised again when
+// read, which moves their last bits).
+TEST(GltfCharacter, SkinsRoundTripThroughGltfExport) {
+  for (const std::string model : {"SimpleSkin", "RiggedSimple", "CesiumMan"}) {
+    auto file = anim::read_gltf(kData + model + "/" + model + ".gltf");
+    ASSERT_TRUE(file) << file.error().message;
+    for (const bool binary : {false, true}) {
+      anim::GltfExportOptions options;
+      options.binary = binary;
+      auto bytes = anim::gltf_bytes(*file, options);
+      ASSERT_TRUE(bytes) << bytes.error().message;
+      const std::span<const std::uint8_t> data(reinterpret_cast<const std::uint8_t*>(bytes->data()), bytes->size());
+      auto again = anim::read_gltf_from_memory(binary ? model + ".glb" : model + ".gltf", data);
+      ASSERT_TRUE(again) << again.error().message;
+      ASSERT_EQ(again->nodes.size(), file->nodes.size()) << model;
+      ASSERT_EQ(again->skins.size(), file->skins.size()) << model;
+      ASSERT_EQ(again->skinned_primitives.size(), file->skinned_primitives.size()) << model;
+      auto a = character_from_gltf(*file, model);
+      auto b = character_from_gltf(*again, model);
+      ASSERT_TRUE(a && b);
+      ASSERT_EQ(a->skeleton.joint_count(), b->skeleton.joint_count());
+      for (std::size_t j = 0; j < a->skeleton.joint_count(); ++j) EXPECT_EQ(a->skeleton.names()[j], b->skeleton.names()[j]);
+      ASSERT_EQ(a->clips.size(), b->clips.size());
+      ASSERT_EQ(a->meshes.size(), b->meshes.size());
+      Pose pa = a->skeleton.rest_pose(), pb = b->skeleton.rest_pose();
+      std::vector<glm::mat4> wa(a->skeleton.joint_count()), wb(wa.size());
+      ClipSampler sa(a->skeleton, a->clips[0]), sb(b->skeleton, b->clips[0]);
+      const double d = a->clips[0].duration();
+      for (const double t : {0.0, 0.31 * d, 0.5 * d, 0.77 * d, d}) {
+        sa.sample(t, pa);
+        sb.sample(t, pb);
+        local_to_model(a->skeleton, pa, wa);
+        local_to_model(b->skeleton, pb, wb);
+        for (std::size_t m = 0; m < a->meshes.size(); ++m) {
+          const Skin& ka = a->meshes[m].skin;
+          const Skin& kb = b->meshes[m].skin;
+          ASSERT_EQ(ka.vertex_count(), kb.vertex_count());
+          std::vector<glm::mat4> ma(ka.joint_count()), mb(kb.joint_count());
+          skinning_matrices(ka, wa, ma);
+          skinning_matrices(kb, wb, mb);
+          std::vector<float> va(3 * ka.vertex_count()), vb(va.size());
+          skin_vertices(ka, SkinningMethod::LinearBlend, ma, va);
+          skin_vertices(kb, SkinningMethod::LinearBlend, mb, vb);
+          float worst = 0.0F, size = 0.0F;
+          for (std::size_t i = 0; i < va.size(); ++i) {
+            worst = std::max(worst, std::abs(va[i] - vb[i]));
+            size = std::max(size, std::abs(va[i]));
+          }
+          ASSERT_LE(worst, 1e-6F * size) << model << (binary ? " .glb" : " .gltf") << " mesh " << m << " at t = " << t;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace kinema::skeleton

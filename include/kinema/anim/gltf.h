@@ -115,4 +115,15 @@ Result<std::vector<std::string>> write_gltf(const std::string& path, std::span<c
 Result<std::string> gltf_bytes(std::span<const RawClip> clips, const GltfExportOptions& options,
                                std::vector<std::string>* warnings = nullptr);
 
+/// Writes a file read_gltf read back as glTF (atomically; .glb by the path's extension): its nodes
+/// (hierarchy and rest transforms), skins (joints, inverse bind matrices, skeleton root), skinned
+/// meshes (POSITION, NORMAL, indices, JOINTS_n as unsigned short, WEIGHTS_n as float) and animations
+/// (exported as write_gltf's clips are). So skins round-trip: reading the written file gives the same
+/// skeleton, skins and poses. What read_gltf does not keep (materials, textures, meshes without a
+/// skin, morph targets, cameras) is not written; the warnings say what else was skipped.
+Result<std::vector<std::string>> write_gltf(const std::string& path, const GltfAnimations& file, const GltfExportOptions& options = {});
+
+/// The same as bytes.
+Result<std::string> gltf_bytes(const GltfAnimations& file, const GltfExportOptions& options, std::vector<std::string>* warnings = nullptr);
+
 }  // namespace kinema::anim
