@@ -53,8 +53,8 @@ joint's model rotation, a quaternion), and prints
    "joints": [{"name", "position": [x,y,z] (model space), "rotation": [x,y,z,w] (local)}]}
 reached is true exactly when error <= --tolerance (and angular_error <= 1e-3 rad with an
 orientation). A tree (joints with "parent") has an end effector per branch: give one --target per
-end effector, in the file's depth-first order, and a Jacobian solver (they solve all together; error
-is then the largest). Solvers: ccd (Wang and Chen 1991), fabrik (Aristidou and Lasenby 2011, the default),
+end effector, in the file's depth-first order, and fabrik (with sub-bases where branches meet) or a
+Jacobian solver, which solve all together; error is then the largest. Solvers: ccd (Wang and Chen 1991), fabrik (Aristidou and Lasenby 2011, the default),
 jacobian-transpose (Wolovich and Elliott 1984), dls (Wampler 1986), sdls (Buss and Kim 2005), two-bone
 (three joints only). Every solver keeps to the file's joint limits. A target out of reach is not an
 error: the chain stretches towards it and reached is false. Bad input (a malformed file, a limit with
@@ -132,8 +132,10 @@ int run_ik_command(const IkOptions& o) {
     return ik_error("--target: " + o.file + " has " + std::to_string(effectors) + " end effector" + (effectors == 1 ? "" : "s") +
                     "; give as many targets, found " + std::to_string(goals.size()));
   }
-  const bool jacobian = o.solver == "jacobian-transpose" || o.solver == "dls" || o.solver == "sdls";
-  if (effectors > 1 && !jacobian) return ik_error("--solver " + o.solver + ": a tree needs a solver of every effector at once (jacobian-transpose, dls or sdls)");
+  const bool many_at_once = o.solver == "jacobian-transpose" || o.solver == "dls" || o.solver == "sdls" || o.solver == "fabrik";
+  if (effectors > 1 && !many_at_once) {
+    return ik_error("--solver " + o.solver + ": a tree needs a solver of every effector at once (fabrik, jacobian-transpose, dls or sdls)");
+  }
   const skeleton::IkChain chain = file->chain();
   if (auto ok = skeleton::validate_chain(file->skeleton, chain); !ok) return ik_error(o.file + ": " + ok.error().message);
   if (chosen->second == nullptr && file->skeleton.joint_count() != 3) {
@@ -151,9 +153,10 @@ int run_ik_command(const IkOptions& o) {
     for (std::size_t k = 0; k < effectors; ++k) all.push_back({file->chain(k), goals[k], 1.0F});
     using Many = skeleton::IkResult (*)(const skeleton::Skeleton&, std::span<const skeleton::IkEffector>, const skeleton::IkSettings&,
                                         skeleton::Pose&, std::span<glm::mat4>);
-    const Many many = o.solver == "dls" ? Many(&skeleton::solve_dls_wampler1986)
-                      : o.solver == "sdls" ? Many(&skeleton::solve_sdls_buss2005)
-                                           : Many(&skeleton::solve_jacobian_transpose_wolovich1984);
+    const Many many = o.solver == "dls"      ? Many(&skeleton::solve_dls_wampler1986)
+                      : o.solver == "sdls"   ? Many(&skeleton::solve_sdls_buss2005)
+                      : o.solver == "fabrik" ? Many(&skeleton::solve_fabrik_tree_aristidou2011)
+                                             : Many(&skeleton::solve_jacobian_transpose_wolovich1984);
     r = many(file->skeleton, all, settings, pose, model);
   } else if (chosen->second != nullptr) {
     r = chosen->second(file->skeleton, chain, goal, settings, pose, model);

@@ -179,3 +179,134 @@ IkResult solve_fabrik_aristidou2011(const Skeleton& skeleton, const IkChain& cha
 }
 
 }  // namespace kinema::skeleton
+
+namespace kinema::skeleton {
+namespace {
+
+// The rotation that best carries unit directions from[i] onto to[i] (several children of one
+// joint): the average of the single-child corrections, refined a few times.
+glm::quat best_turn(std::span<const glm::vec3> from, std::span<const glm::vec3> to) noexcept {
+  glm::quat q(1.0F, 0.0F, 0.0F, 0.0F);
+  for (int pass = 0; pass < 4; ++pass) {
+    glm::quat sum(0.0F, 0.0F, 0.0F, 0.0F);
+    for (std::size_t i = 0; i < from.size(); ++i) {
+      glm::quat c = rotation_between(q * from[i], to[i]);
+      if (c.w < 0.0F) c = -c;
+      sum = glm::quat(sum.w + c.w, sum.x + c.x, sum.y + c.y, sum.z + c.z);
+    }
+    if (!(glm::length(sum) > 0.0F)) break;
+    q = glm::normalize(glm::normalize(sum) * q);
+  }
+  return q;
+}
+
+}  // namespace
+
+IkResult solve_fabrik_tree_aristidou2011(const Skeleton& skeleton, std::span<const IkEffector> effectors, const IkSettings& settings,
+                                         Pose& pose, std::span<glm::mat4> model) {
+  IkResult r;
+  if (effectors.empty()) return r;
+  const int root = effectors[0].chain.joints[0];
+  // The tree: the union of the chains, in skeleton (depth-first) order, each joint's limit, and
+  // which joints are effectors with which target.
+  std::vector<int> joints;
+  std::vector<const JointLimit*> limit_of(skeleton.joint_count(), nullptr);
+  std::vector<int> goal_of(skeleton.joint_count(), -1);
+  for (std::size_t k = 0; k < effectors.size(); ++k) {
+    const IkChain& c = effectors[k].chain;
+    for (std::size_t i = 0; i < c.joints.size(); ++i) {
+      joints.push_back(c.joints[i]);
+      if (c.limit(i) != nullptr) limit_of[static_cast<std::size_t>(c.joints[i])] = c.limit(i);
+    }
+    goal_of[static_cast<std::size_t>(c.joints.back())] = static_cast<int>(k);
+  }
+  std::sort(joints.begin(), joints.end());
+  joints.erase(std::unique(joints.begin(), joints.end()), joints.end());
+  std::vector<char> in_tree(skeleton.joint_count(), 0);
+  for (const int j : joints) in_tree[static_cast<std::size_t>(j)] = 1;
+  const auto parent = [&](int j) { return skeleton.parents()[static_cast<std::size_t>(j)]; };
+  std::vector<glm::vec3> p(skeleton.joint_count()), sum(skeleton.joint_count());
+  std::vector<int> count(skeleton.joint_count());
+  std::vector<float> length(skeleton.joint_count(), 0.0F);  // bone from the parent
+  for (const int j : joints) {
+    if (j != root) length[static_cast<std::size_t>(j)] = glm::length(glm::vec3(model[static_cast<std::size_t>(j)][3] - model[static_cast<std::size_t>(parent(j))][3]));
+  }
+  const glm::vec3 base(model[static_cast<std::size_t>(root)][3]);
+  const auto measure_all = [&](IkResult& out) {
+    out.error = 0.0F;
+    out.angular_error = 0.0F;
+    for (const IkEffector& f : effectors) {
+      IkResult one;
+      measure(f.chain, f.goal, model, settings, one);
+      out.error = std::max(out.error, one.error);
+      out.angular_error = std::max(out.angular_error, one.angular_error);
+    }
+    out.reached = out.error <= settings.tolerance && out.angular_error <= settings.angular_tolerance;
+  };
+  SavedRotations best;
+  best.save(joints, pose);
+  measure_all(r);
+  float best_error = r.error;
+  int stalled = 0;
+  std::vector<glm::vec3> from, to;
+  while (r.error > settings.tolerance && r.iterations < settings.max_iterations && stalled < 5) {
+    ++r.iterations;
+    for (const int j : joints) p[static_cast<std::size_t>(j)] = glm::vec3(model[static_cast<std::size_t>(j)][3]);
+    // Backward: children before parents (reverse depth-first order); effectors on their targets,
+    // every other joint at the centroid of what its branches ask for.
+    for (const int j : joints) {
+      sum[static_cast<std::size_t>(j)] = glm::vec3(0.0F);
+      count[static_cast<std::size_t>(j)] = 0;
+    }
+    for (auto it = joints.rbegin(); it != joints.rend(); ++it) {
+      const auto j = static_cast<std::size_t>(*it);
+      if (goal_of[j] >= 0) {
+        p[j] = effectors[static_cast<std::size_t>(goal_of[j])].goal.position;
+      } else if (count[j] > 0) {
+        p[j] = sum[j] / static_cast<float>(count[j]);
+      }
+      if (*it == root) break;
+      const auto q = static_cast<std::size_t>(parent(*it));
+      sum[q] += toward(p[j], p[q], length[j]);
+      ++count[q];
+    }
+    // Forward: the root back in its place, each joint out along its bone.
+    p[static_cast<std::size_t>(root)] = base;
+    for (const int j : joints) {
+      if (j != root) p[static_cast<std::size_t>(j)] = toward(p[static_cast<std::size_t>(parent(j))], p[static_cast<std::size_t>(j)], length[static_cast<std::size_t>(j)]);
+    }
+    // Positions to rotations from the root: each joint turned to carry its children in the tree
+    // onto their new positions.
+    for (const int j : joints) {
+      const auto jj = static_cast<std::size_t>(j);
+      const glm::vec3 origin(model[jj][3]);
+      from.clear();
+      to.clear();
+      for (int c = j + 1; c < skeleton.subtree_end(jj); ++c) {
+        if (!in_tree[static_cast<std::size_t>(c)] || parent(c) != j) continue;
+        const glm::vec3 now = glm::vec3(model[static_cast<std::size_t>(c)][3]) - origin, wanted = p[static_cast<std::size_t>(c)] - origin;
+        if (glm::length(now) > 0.0F && glm::length(wanted) > 0.0F) {
+          from.push_back(glm::normalize(now));
+          to.push_back(glm::normalize(wanted));
+        }
+      }
+      if (from.empty()) continue;
+      const glm::quat turn = from.size() == 1 ? rotation_between(from[0], to[0]) : best_turn(from, to);
+      rotate_in_model_space(skeleton, j, turn, pose, model, limit_of[jj]);
+    }
+    measure_all(r);
+    if (r.error < best_error) {
+      best_error = r.error;
+      best.save(joints, pose);
+      stalled = 0;
+    } else {
+      ++stalled;
+    }
+  }
+  if (best_error < r.error) best.restore(skeleton, pose, model);
+  for (const IkEffector& f : effectors) orient_effector(skeleton, f.chain, f.goal, pose, model);
+  measure_all(r);
+  return r;
+}
+
+}  // namespace kinema::skeleton

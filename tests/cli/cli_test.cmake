@@ -183,6 +183,7 @@ expect(RC 0 OUT "\"reached\":true.*\"name\":\"knee\",\"position\":.0\\.1(8|79999
        ARGS ik ${TMP}/ik345.json --target 0.5,0,0 --solver two-bone)
 # A Y tree: both tips reach their targets at once.
 expect(RC 0 OUT "\"solver\":\"sdls\",\"reached\":true" ARGS ik ${SCENES}/ik/tree-y.json --target 0.2,0.8,0.1 --target -0.3,0.7,0 --solver sdls)
+expect(RC 0 OUT "\"solver\":\"fabrik\",\"reached\":true" ARGS ik ${SCENES}/ik/tree-y.json --target 0.2,0.8,0.1 --target -0.3,0.7,0 --solver fabrik)
 expect(RC 2 OUT "^$" ERR "tree-y.json has 2 end effectors; give as many targets, found 1" ARGS ik ${SCENES}/ik/tree-y.json --target 0.2,0.8,0.1 --solver dls)
 expect(RC 2 OUT "^$" ERR "--solver ccd: a tree needs a solver of every effector at once" ARGS ik ${SCENES}/ik/tree-y.json --target 0,1,0 --target 0,1,0 --solver ccd)
 expect(RC 0 OUT "ik" ARGS ik --help)

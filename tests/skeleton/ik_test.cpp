@@ -484,7 +484,7 @@ TEST(IkEffectors, TwoBranchesOfATreeReachTheirGoalsTogether) {
   const std::vector<int> left = {0, 1, 2, 3, 4, 5}, right = {0, 1, 2, 6, 7, 8};
   Pcg32 rng(11);
   std::vector<glm::mat4> model(9), check(9);
-  int both = 0;
+  int both = 0, fabrik_both = 0;
   for (int i = 0; i < 200; ++i) {
     Pose wanted = s.rest_pose();
     for (auto& q : wanted.rotation) q = glm::angleAxis(uf(rng, 0.0F, 0.5F), glm::normalize(glm::vec3(uf(rng, -1, 1), uf(rng, -1, 1), uf(rng, -1, 1))));
@@ -499,10 +499,20 @@ TEST(IkEffectors, TwoBranchesOfATreeReachTheirGoalsTogether) {
                                  glm::length(glm::vec3(check[8][3]) - effectors[1].goal.position));
     ASSERT_NEAR(r.error, worst, 1e-5F);  // the larger of the two errors
     both += r.reached ? 1 : 0;
-    // The shared trunk serves both: solving for the left tip alone would move the right one away.
+    // FABRIK's tree form (sub-bases at the fork) on the same goals, truthful too.
+    Pose fpose = s.rest_pose();
+    local_to_model(s, fpose, model);
+    const IkResult f = solve_fabrik_tree_aristidou2011(s, effectors, IkSettings{}, fpose, model);
+    local_to_model(s, fpose, check);
+    const float fworst = std::max(glm::length(glm::vec3(check[5][3]) - effectors[0].goal.position),
+                                  glm::length(glm::vec3(check[8][3]) - effectors[1].goal.position));
+    ASSERT_NEAR(f.error, fworst, 1e-5F);
+    ASSERT_EQ(f.reached, fworst <= 1e-3F);
+    fabrik_both += f.reached ? 1 : 0;
   }
-  std::printf("two effectors: both reached in %d of 200\n", both);
+  std::printf("two effectors: both reached in %d of 200 (SDLS), %d (FABRIK with sub-bases)\n", both, fabrik_both);
   EXPECT_GT(both, 180);
+  EXPECT_GT(fabrik_both, 170);
 }
 
 // A spine of three joints and a head, the eyes 0.1 m ahead of the head joint (+z), looking along +z.

@@ -173,7 +173,8 @@ class IkRig {
       if (solver == "dls") return solve_dls_wampler1986(s, all, settings, pose, model);
       if (solver == "sdls") return solve_sdls_buss2005(s, all, settings, pose, model);
       if (solver == "jacobian-transpose") return solve_jacobian_transpose_wolovich1984(s, all, settings, pose, model);
-      return tl::unexpected(std::string("a tree needs a solver of every effector at once (jacobian-transpose, dls or sdls)"));
+      if (solver == "fabrik") return solve_fabrik_tree_aristidou2011(s, all, settings, pose, model);
+      return tl::unexpected(std::string("a tree needs a solver of every effector at once (fabrik, jacobian-transpose, dls or sdls)"));
     }
     const IkChain chain = file_.chain();
     const IkGoal& goal = goals_[0];

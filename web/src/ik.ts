@@ -457,7 +457,7 @@ function switchScene(): void {
     if (!figure) void loadCharacter();
     helpEl.textContent = 'Left: three.js skins the mesh on the GPU (linear blend) with Kinema\'s joint matrices. Right: Kinema skins the same pose with dual quaternions (Kavan et al. 2007); twist the wrist to see linear blending collapse. The feet are planted on the ground (ray down, pelvis lowered, two-bone legs, ankles on the slope); the head turns towards the mouse with the turn spread over the spine.';
   } else {
-    if (state.scene === 'tree' && !['dls', 'sdls', 'jacobian-transpose'].includes(state.solver)) state.solver = 'sdls';
+    if (state.scene === 'tree' && !['fabrik', 'dls', 'sdls', 'jacobian-transpose'].includes(state.solver)) state.solver = 'fabrik';
     gui.controllersRecursive().forEach((c) => c.updateDisplay());
     rebuild();
     if (state.mode === 'forward') {

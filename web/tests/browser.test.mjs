@@ -761,7 +761,7 @@ test('the IK page solves with every solver, within limits, on the chain, the arm
     const out = [];
     const frame = () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
     for (const [scene, limits, solvers] of [['chain', 'hinges', ['fabrik', 'ccd', 'dls', 'sdls', 'jacobian-transpose']], ['chain', 'cones', ['fabrik', 'ccd', 'dls', 'sdls']],
-      ['arm', 'none', ['fabrik', 'ccd', 'dls', 'sdls']], ['tree', 'none', ['dls', 'sdls', 'jacobian-transpose']]]) {
+      ['arm', 'none', ['fabrik', 'ccd', 'dls', 'sdls']], ['tree', 'none', ['fabrik', 'dls', 'sdls', 'jacobian-transpose']]]) {
       s.state.limits = limits;
       s.switchScene(scene);
       for (const solver of solvers) {

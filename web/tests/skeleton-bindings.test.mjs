@@ -38,7 +38,7 @@ test('IK in wasm gives the native command line\'s bits, for every solver', () =>
   const cases = [
     ['chain10.json', ['0.3,0.5,0.2'], ['ccd', 'fabrik', 'jacobian-transpose', 'dls', 'sdls']],
     ['arm.json', ['0.5,1.6,0.3'], ['ccd', 'fabrik', 'jacobian-transpose', 'dls', 'sdls']],
-    ['tree-y.json', ['0.2,0.8,0.1', '-0.3,0.7,0'], ['jacobian-transpose', 'dls', 'sdls']],
+    ['tree-y.json', ['0.2,0.8,0.1', '-0.3,0.7,0'], ['fabrik', 'jacobian-transpose', 'dls', 'sdls']],
   ];
   const rig = new kinema.IkRig();
   for (const [file, targets, solvers] of cases) {
@@ -59,7 +59,7 @@ test('IK in wasm gives the native command line\'s bits, for every solver', () =>
       });
     }
   }
-  assert.match(rig.solve('fabrik', 1e-3, 100), /a tree needs a solver of every effector at once/);
+  assert.match(rig.solve('ccd', 1e-3, 100), /a tree needs a solver of every effector at once/);
   assert.match(rig.load('{"format": "kinema-ik-chain", "version": 1, "joints": []}'), /^joints: expected from 2 to 1024 joints/);
   assert.equal(rig.jointCount(), 9, 'a refused file leaves the rig');
   rig.delete();

@@ -22,3 +22,18 @@ IkResult solve_fabrik_aristidou2011(const Skeleton& skeleton, const IkChain& cha
                                     std::span<glm::mat4> model) noexcept;
 
 }  // namespace kinema::skeleton
+
+namespace kinema::skeleton {
+
+/// FABRIK with several end effectors on a tree (the paper's section 4.2, "multiple end effectors"):
+/// the backward stage runs from every effector towards the root, and where branches meet (a
+/// sub-base) the joint takes the centroid of the positions its branches ask for; the forward stage
+/// runs from the root out to every effector. Each iteration's positions become rotations from the
+/// root (a joint with several branches turns by the rotation that best carries its children's
+/// directions onto the wanted ones), and the next iteration starts from the pose's real positions.
+/// The chains must share the root (effectors[k].chain.joints[0]); limits apply as in the one-chain
+/// solver; orientation goals are given to each effector joint last. `error` is the largest effector's.
+IkResult solve_fabrik_tree_aristidou2011(const Skeleton& skeleton, std::span<const IkEffector> effectors, const IkSettings& settings,
+                                         Pose& pose, std::span<glm::mat4> model);
+
+}  // namespace kinema::skeleton
