@@ -82,6 +82,18 @@ void orient_effector(const Skeleton& skeleton, const IkChain& chain, const IkGoa
   rotate_in_model_space(skeleton, e, glm::normalize(*goal.orientation * glm::inverse(now)), pose, model, chain.limit(chain.joints.size() - 1));
 }
 
+void measure(std::span<const IkEffector> effectors, std::span<const glm::mat4> model, const IkSettings& settings, IkResult& result) noexcept {
+  result.error = 0.0F;
+  result.angular_error = 0.0F;
+  for (const IkEffector& f : effectors) {
+    IkResult one;
+    measure(f.chain, f.goal, model, settings, one);
+    result.error = std::max(result.error, one.error);
+    result.angular_error = std::max(result.angular_error, one.angular_error);
+  }
+  result.reached = result.error <= settings.tolerance && result.angular_error <= settings.angular_tolerance;
+}
+
 void measure(const IkChain& chain, const IkGoal& goal, std::span<const glm::mat4> model, const IkSettings& settings,
              IkResult& result) noexcept {
   const auto e = static_cast<std::size_t>(chain.joints.back());

@@ -232,20 +232,9 @@ IkResult solve_fabrik_tree_aristidou2011(const Skeleton& skeleton, std::span<con
     if (j != root) length[static_cast<std::size_t>(j)] = glm::length(glm::vec3(model[static_cast<std::size_t>(j)][3] - model[static_cast<std::size_t>(parent(j))][3]));
   }
   const glm::vec3 base(model[static_cast<std::size_t>(root)][3]);
-  const auto measure_all = [&](IkResult& out) {
-    out.error = 0.0F;
-    out.angular_error = 0.0F;
-    for (const IkEffector& f : effectors) {
-      IkResult one;
-      measure(f.chain, f.goal, model, settings, one);
-      out.error = std::max(out.error, one.error);
-      out.angular_error = std::max(out.angular_error, one.angular_error);
-    }
-    out.reached = out.error <= settings.tolerance && out.angular_error <= settings.angular_tolerance;
-  };
   SavedRotations best;
   best.save(joints, pose);
-  measure_all(r);
+  measure(effectors, model, settings, r);
   float best_error = r.error;
   int stalled = 0;
   std::vector<glm::vec3> from, to;
@@ -294,7 +283,7 @@ IkResult solve_fabrik_tree_aristidou2011(const Skeleton& skeleton, std::span<con
       const glm::quat turn = from.size() == 1 ? rotation_between(from[0], to[0]) : best_turn(from, to);
       rotate_in_model_space(skeleton, j, turn, pose, model, limit_of[jj]);
     }
-    measure_all(r);
+    measure(effectors, model, settings, r);
     if (r.error < best_error) {
       best_error = r.error;
       best.save(joints, pose);
@@ -305,7 +294,7 @@ IkResult solve_fabrik_tree_aristidou2011(const Skeleton& skeleton, std::span<con
   }
   if (best_error < r.error) best.restore(skeleton, pose, model);
   for (const IkEffector& f : effectors) orient_effector(skeleton, f.chain, f.goal, pose, model);
-  measure_all(r);
+  measure(effectors, model, settings, r);
   return r;
 }
 

@@ -18,18 +18,6 @@ struct Mover {
   int dofs;  // 1 (hinge) or 3
 };
 
-void measure_all(std::span<const IkEffector> effectors, std::span<const glm::mat4> model, const IkSettings& settings, IkResult& r) {
-  r.error = 0.0F;
-  r.angular_error = 0.0F;
-  for (const IkEffector& f : effectors) {
-    IkResult one;
-    measure(f.chain, f.goal, model, settings, one);
-    r.error = std::max(r.error, one.error);
-    r.angular_error = std::max(r.angular_error, one.angular_error);
-  }
-  r.reached = r.error <= settings.tolerance && r.angular_error <= settings.angular_tolerance;
-}
-
 }  // namespace
 
 void gram(const JacobianSystem& s, std::vector<double>& out) {
@@ -115,7 +103,7 @@ IkResult solve_jacobian(const Skeleton& skeleton, std::span<const IkEffector> ef
   // The best pose seen is kept (by its largest error): clamping to limits can make steps worse.
   SavedRotations best;
   best.save(turning_joints, pose);
-  measure_all(effectors, model, settings, r);
+  measure(effectors, model, settings, r);
   float best_error = r.error + r.angular_error * static_cast<float>(sys.reach);
   while (!r.reached && r.iterations < settings.max_iterations) {
     ++r.iterations;
@@ -191,7 +179,7 @@ IkResult solve_jacobian(const Skeleton& skeleton, std::span<const IkEffector> ef
       local_to_model(skeleton, pose, mv.joint, model);
       covered_end = skeleton.subtree_end(static_cast<std::size_t>(mv.joint));
     }
-    measure_all(effectors, model, settings, r);
+    measure(effectors, model, settings, r);
     const float now = r.error + r.angular_error * static_cast<float>(sys.reach);
     if (now < best_error) {
       best_error = now;
@@ -200,7 +188,7 @@ IkResult solve_jacobian(const Skeleton& skeleton, std::span<const IkEffector> ef
   }
   if (!r.reached && r.error + r.angular_error * static_cast<float>(sys.reach) > best_error) {
     best.restore(skeleton, pose, model);
-    measure_all(effectors, model, settings, r);
+    measure(effectors, model, settings, r);
   }
   return r;
 }

@@ -493,19 +493,20 @@ TEST(IkEffectors, TwoBranchesOfATreeReachTheirGoalsTogether) {
                                                  IkEffector{IkChain(right), IkGoal(glm::vec3(model[8][3])), 1.0F}};
     Pose pose = s.rest_pose();
     local_to_model(s, pose, model);
+    // The larger of the two tips' errors, measured again by forward kinematics.
+    const auto worst = [&](const Pose& solved) {
+      local_to_model(s, solved, check);
+      return std::max(glm::length(glm::vec3(check[5][3]) - effectors[0].goal.position),
+                      glm::length(glm::vec3(check[8][3]) - effectors[1].goal.position));
+    };
     const IkResult r = solve_sdls_buss2005(s, effectors, IkSettings{}, pose, model);
-    local_to_model(s, pose, check);
-    const float worst = std::max(glm::length(glm::vec3(check[5][3]) - effectors[0].goal.position),
-                                 glm::length(glm::vec3(check[8][3]) - effectors[1].goal.position));
-    ASSERT_NEAR(r.error, worst, 1e-5F);  // the larger of the two errors
+    ASSERT_NEAR(r.error, worst(pose), 1e-5F);
     both += r.reached ? 1 : 0;
     // FABRIK's tree form (sub-bases at the fork) on the same goals, truthful too.
     Pose fpose = s.rest_pose();
     local_to_model(s, fpose, model);
     const IkResult f = solve_fabrik_tree_aristidou2011(s, effectors, IkSettings{}, fpose, model);
-    local_to_model(s, fpose, check);
-    const float fworst = std::max(glm::length(glm::vec3(check[5][3]) - effectors[0].goal.position),
-                                  glm::length(glm::vec3(check[8][3]) - effectors[1].goal.position));
+    const float fworst = worst(fpose);
     ASSERT_NEAR(f.error, fworst, 1e-5F);
     ASSERT_EQ(f.reached, fworst <= 1e-3F);
     fabrik_both += f.reached ? 1 : 0;

@@ -71,6 +71,9 @@ struct IkEffector {
   float weight = 1.0F;
 };
 
+/// Measures several effectors at once: the largest error and angular error, and reached for all.
+void measure(std::span<const IkEffector> effectors, std::span<const glm::mat4> model, const IkSettings& settings, IkResult& result) noexcept;
+
 /// Checks that the chain is a run of at least two joints of `skeleton`, each the parent of the next,
 /// with no limits or one valid limit per joint (the error names chain[k] or limits[k].field).
 Status validate_chain(const Skeleton& skeleton, const IkChain& chain);
