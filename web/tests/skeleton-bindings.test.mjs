@@ -65,6 +65,27 @@ test('IK in wasm gives the native command line\'s bits, for every solver', () =>
   rig.delete();
 });
 
+test('posing and skinning in wasm give the native command line\'s bits (kinema pose), both methods', () => {
+  assert.ok(fs.existsSync(native), `${native} is missing: build the release preset first (scripts/test.sh builds it)`);
+  const dir = path.join(shared, 'CesiumMan');
+  const gltfPath = path.join(dir, 'CesiumMan.gltf');
+  const figure = new kinema.Figure();
+  figure.addFile('CesiumMan_data.bin', fs.readFileSync(path.join(dir, 'CesiumMan_data.bin')));
+  assert.equal(figure.load('CesiumMan.gltf', fs.readFileSync(gltfPath)), '');
+  for (const method of ['linear', 'dual-quaternion']) {
+    const times = [0.25, 1.3];
+    const cli = JSON.parse(execFileSync(native, ['pose', gltfPath, '--at', times.join(','), '--method', method], { encoding: 'utf8', maxBuffer: 1 << 26 }));
+    times.forEach((t, i) => {
+      figure.update(0, t, false, false);
+      const mine = figure.skinnedPositions(0, method);
+      const theirs = cli.meshes[0].positions[i];
+      assert.equal(mine.length, theirs.length);
+      for (let k = 0; k < mine.length; k++) assert.equal(mine[k], Math.fround(theirs[k]), `${method} at ${t}: coordinate ${k}`);
+    });
+  }
+  figure.delete();
+});
+
 /** A .gltf with its buffers inlined and its images dropped, as three.js's GLTFLoader.parse takes it in node. */
 function inlineGltf(file) {
   const j = JSON.parse(fs.readFileSync(file, 'utf8'));
