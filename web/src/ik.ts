@@ -538,6 +538,7 @@ requestAnimationFrame(frame);
   rig,
   figure: () => figure,
   last: () => ({ ...last }),
+  positions: () => Array.from(rig.positions()),
   target: (k: number) => targets[k].position.toArray(),
   effector: (k: number) => {
     const p = rig.positions();

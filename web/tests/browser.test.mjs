@@ -754,6 +754,32 @@ test('the IK page: dragging the target moves the chain, and reached turns false 
   await page.close();
 });
 
+test('the IK page\'s forward kinematics turns each joint in turn, the bones keeping their lengths', async () => {
+  const { page, problems } = await open('ik.html?scene=chain');
+  const rest = await page.evaluate(() => {
+    const s = window.__studio;
+    s.state.mode = 'forward';
+    s.switchScene('chain');
+    s.state.sweep = true;
+    return s.positions();
+  });
+  // The sweep swings joint 0, then joint 1, ...: wait until it is on the second joint.
+  await page.waitForFunction(() => window.__studio.state.joint >= 1, null, { timeout: 60000 });
+  const later = await page.evaluate(() => window.__studio.positions());
+  const tip = rest.length - 3;
+  const moved = Math.hypot(later[tip] - rest[tip], later[tip + 1] - rest[tip + 1], later[tip + 2] - rest[tip + 2]);
+  assert.ok(moved > 0.01, `the chain's tip moved by ${moved} m`);
+  for (let j = 1; j < rest.length / 3; j++) {
+    const bone = Math.hypot(later[3 * j] - later[3 * j - 3], later[3 * j + 1] - later[3 * j - 2], later[3 * j + 2] - later[3 * j - 1]);
+    assert.ok(Math.abs(bone - 0.25) < 1e-5, `bone ${j} is ${bone} m long`);
+  }
+  // The root stays where it is: forward kinematics moves what comes after a joint, never before.
+  assert.deepEqual(later.slice(0, 3), rest.slice(0, 3));
+  await page.screenshot({ path: path.join(shots, 'ik-forward.png') });
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
 test('the IK page solves with every solver, within limits, on the chain, the arm and the Y tree', async () => {
   const { page, problems } = await open('ik.html?scene=chain');
   const runs = await page.evaluate(async () => {
