@@ -763,9 +763,10 @@ test('the IK page\'s forward kinematics turns each joint in turn, the bones keep
     s.state.sweep = true;
     return s.positions();
   });
-  // The sweep swings joint 0, then joint 1, ...: wait until it is on the second joint.
-  await page.waitForFunction(() => window.__studio.state.joint >= 1, null, { timeout: 60000 });
+  // The sweep swings joint 0 out and back, then joint 1, ...: mid-swing, then on the second joint.
+  await page.waitForFunction(() => window.__studio.state.bend > 30, null, { timeout: 60000 });
   const later = await page.evaluate(() => window.__studio.positions());
+  await page.waitForFunction(() => window.__studio.state.joint >= 1, null, { timeout: 60000 });
   const tip = rest.length - 3;
   const moved = Math.hypot(later[tip] - rest[tip], later[tip + 1] - rest[tip + 1], later[tip + 2] - rest[tip + 2]);
   assert.ok(moved > 0.01, `the chain's tip moved by ${moved} m`);
