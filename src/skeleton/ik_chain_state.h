@@ -101,7 +101,9 @@ class ChainState {
   void follow(std::size_t i) noexcept {
     for (std::size_t k = i + 1; k < n_; ++k) {
       p_[k] = p_[k - 1] + r_[k - 1] * o_[k];
-      r_[k] = glm::normalize(r_[k - 1] * local_[k]);  // kept unit: conjugates stand for inverses
+      // Unit to float rounding: every turned joint's rotation is normalised, and so are the locals in
+      // store(); within a solve the norms drift by a few ulps, not more.
+      r_[k] = r_[k - 1] * local_[k];
     }
   }
 
