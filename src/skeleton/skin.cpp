@@ -213,8 +213,19 @@ JointDq to_dual_quaternion(const glm::mat4& m, bool& rigid) {
   return d;
 }
 
-void dual_quaternion_range(const Skin& skin, const JointDq* dq, bool rigid, std::size_t begin, std::size_t end, float* pos, float* nrm) {
-  const int per = skin.influences();
+// The joints' rotation and dual parts side by side (8 floats a joint, what every influence reads),
+// apart from the stretches that only scaled joints need.
+struct JointDqPair {
+  glm::quat real;
+  glm::quat dual;
+};
+
+// Dual quaternion blend of N influences per vertex (N fixed: the loop unrolls; 0: runtime_n), Rigid
+// when no joint has a stretch.
+template <int N, bool Rigid>
+void dual_quaternion_range(const Skin& skin, const JointDqPair* dq, const JointDq* full, std::size_t begin, std::size_t end, float* pos,
+                           float* nrm, int runtime_n) {
+  const int per = N > 0 ? N : runtime_n;
   const auto [joints, weights, bind, bind_n] = vertex_arrays(skin);
   for (std::size_t v = begin; v < end; ++v) {
     const std::uint16_t* jv = joints + v * static_cast<std::size_t>(per);
@@ -223,14 +234,14 @@ void dual_quaternion_range(const Skin& skin, const JointDq* dq, bool rigid, std:
     glm::quat b0(0.0F, 0.0F, 0.0F, 0.0F), be(0.0F, 0.0F, 0.0F, 0.0F);
     glm::mat3 stretch(0.0F), cof(0.0F);
     for (int k = 0; k < per; ++k) {
-      const JointDq& j = dq[jv[k]];
+      const JointDqPair& j = dq[jv[k]];
       // The shortest path: each joint's quaternion turned to the first joint's hemisphere.
       const float w = glm::dot(j.real, pivot) < 0.0F ? -wv[k] : wv[k];
       b0 = b0 + w * j.real;
       be = be + w * j.dual;
-      if (!rigid) {
-        stretch += wv[k] * j.stretch;
-        cof += wv[k] * j.stretch_cofactor;
+      if constexpr (!Rigid) {
+        stretch += wv[k] * full[jv[k]].stretch;
+        cof += wv[k] * full[jv[k]].stretch_cofactor;
       }
     }
     const float len = std::sqrt(glm::dot(b0, b0));
@@ -241,14 +252,14 @@ void dual_quaternion_range(const Skin& skin, const JointDq* dq, bool rigid, std:
     const glm::vec3 e(be.x, be.y, be.z);
     const glm::vec3 t = 2.0F * (b0.w * e - be.w * r + glm::cross(r, e));
     glm::vec3 p = bind[v];
-    if (!rigid) p = stretch * p;
+    if constexpr (!Rigid) p = stretch * p;
     const glm::vec3 q = b0 * p + t;
     pos[3 * v] = q.x;
     pos[3 * v + 1] = q.y;
     pos[3 * v + 2] = q.z;
     if (nrm != nullptr && bind_n != nullptr) {
       glm::vec3 n = bind_n[v];
-      if (!rigid) n = cof * n;
+      if constexpr (!Rigid) n = cof * n;
       n = b0 * n;
       const float len2 = glm::dot(n, n);
       n = len2 > 0.0F ? n / std::sqrt(len2) : n;
@@ -257,6 +268,14 @@ void dual_quaternion_range(const Skin& skin, const JointDq* dq, bool rigid, std:
       nrm[3 * v + 2] = n.z;
     }
   }
+}
+
+template <bool Rigid>
+void dual_quaternion_any(const Skin& skin, const JointDqPair* dq, const JointDq* full, std::size_t b, std::size_t e, float* pos, float* nrm) {
+  const int per = skin.influences();
+  if (per == 4) dual_quaternion_range<4, Rigid>(skin, dq, full, b, e, pos, nrm, 4);
+  else if (per == 8) dual_quaternion_range<8, Rigid>(skin, dq, full, b, e, pos, nrm, 8);
+  else dual_quaternion_range<0, Rigid>(skin, dq, full, b, e, pos, nrm, per);
 }
 
 }  // namespace
@@ -284,11 +303,22 @@ void skin_vertices(const Skin& skin, SkinningMethod method, std::span<const glm:
     });
     return;
   }
-  // Dual quaternions: the joints converted once a call (a few dozen), then the vertices.
-  std::vector<JointDq> dq(skin.joint_count());
+  // Dual quaternions: the joints converted once a call (a few dozen), then the vertices. The
+  // conversions go to this thread's scratch, which grows once and is then reused (no allocation a
+  // frame).
+  thread_local std::vector<JointDq> full;
+  thread_local std::vector<JointDqPair> dq;
+  full.resize(skin.joint_count());
+  dq.resize(skin.joint_count());
   bool rigid = true;
-  for (std::size_t j = 0; j < dq.size(); ++j) dq[j] = to_dual_quaternion(matrices[j], rigid);
-  run([&](std::size_t b, std::size_t e) { dual_quaternion_range(skin, dq.data(), rigid, b, e, pos, nrm); });
+  for (std::size_t j = 0; j < dq.size(); ++j) {
+    full[j] = to_dual_quaternion(matrices[j], rigid);
+    dq[j] = {full[j].real, full[j].dual};
+  }
+  const JointDqPair* pairs = dq.data();
+  const JointDq* stretches = full.data();
+  if (rigid) run([&](std::size_t b, std::size_t e) { dual_quaternion_any<true>(skin, pairs, stretches, b, e, pos, nrm); });
+  else run([&](std::size_t b, std::size_t e) { dual_quaternion_any<false>(skin, pairs, stretches, b, e, pos, nrm); });
 }
 
 }  // namespace kinema::skeleton
