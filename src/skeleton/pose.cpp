@@ -4,12 +4,7 @@
 
 #include <cmath>
 
-#if defined(__wasm_simd128__)
-#include <wasm_simd128.h>
-#elif defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
+#include "core/simd4.h"
 #include "kinema/core/assert.h"
 
 namespace kinema::skeleton {
@@ -29,25 +24,10 @@ inline void compose(const glm::vec3& t, const glm::quat& q, const glm::vec3& s, 
 }
 
 // parent * local for affine matrices (bottom rows 0 0 0 1): 36 multiply-adds instead of 64, a column
-// at a time in SIMD lanes where there are some (SSE natively, SIMD128 in wasm, where clang 14's
-// vectoriser is off). Each lane computes ((p0 x + p1 y) + p2 z) (+ p3) in the same order as the
-// scalar form, so every build gives the same bits.
-#if defined(__wasm_simd128__) || defined(__SSE2__)
-#if defined(__wasm_simd128__)
-using F4 = v128_t;
-inline F4 load4(const float* p) noexcept { return wasm_v128_load(p); }
-inline void store4(float* p, F4 v) noexcept { wasm_v128_store(p, v); }
-inline F4 add4(F4 a, F4 b) noexcept { return wasm_f32x4_add(a, b); }
-inline F4 mul4(F4 a, F4 b) noexcept { return wasm_f32x4_mul(a, b); }
-inline F4 splat4(float x) noexcept { return wasm_f32x4_splat(x); }
-#else
-using F4 = __m128;
-inline F4 load4(const float* p) noexcept { return _mm_loadu_ps(p); }
-inline void store4(float* p, F4 v) noexcept { _mm_storeu_ps(p, v); }
-inline F4 add4(F4 a, F4 b) noexcept { return _mm_add_ps(a, b); }
-inline F4 mul4(F4 a, F4 b) noexcept { return _mm_mul_ps(a, b); }
-inline F4 splat4(float x) noexcept { return _mm_set1_ps(x); }
-#endif
+// at a time in four lanes (core/simd4.h), each lane ((p0 x + p1 y) + p2 z) (+ p3): the same bits in
+// every build.
+using namespace simd;  // NOLINT(google-build-using-namespace): F4 and its four operations
+
 inline void affine_product(const glm::mat4& p, const glm::mat4& l, glm::mat4& r) noexcept {
   const F4 p0 = load4(&p[0][0]), p1 = load4(&p[1][0]), p2 = load4(&p[2][0]);
   for (int c = 0; c < 3; ++c) {
@@ -55,12 +35,7 @@ inline void affine_product(const glm::mat4& p, const glm::mat4& l, glm::mat4& r)
   }
   store4(&r[3][0], add4(add4(add4(mul4(p0, splat4(l[3].x)), mul4(p1, splat4(l[3].y))), mul4(p2, splat4(l[3].z))), load4(&p[3][0])));
 }
-#else
-inline void affine_product(const glm::mat4& p, const glm::mat4& l, glm::mat4& r) noexcept {
-  for (int c = 0; c < 3; ++c) r[c] = p[0] * l[c].x + p[1] * l[c].y + p[2] * l[c].z;
-  r[3] = p[0] * l[3].x + p[1] * l[3].y + p[2] * l[3].z + p[3];
-}
-#endif
+
 
 }  // namespace
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "core/simd4.h"
 #include "kinema/core/assert.h"
 #include "kinema/core/format.h"
 
@@ -135,31 +136,38 @@ VertexArrays vertex_arrays(const Skin& skin) noexcept {
           skin.bind_normals().empty() ? nullptr : skin.bind_normals().data()};
 }
 
-// Linear blend of N influences per vertex (N fixed: the loop unrolls and vectorises), the 3x4 part.
+// Linear blend of N influences per vertex (N fixed: the loop unrolls), the 3x4 part, a column at a
+// time in four lanes (core/simd4.h): the weighted sum of the joints' columns, then the point. Each
+// lane adds in the scalar order, so every build gives the same bits.
 template <int N>
 void linear_blend_range(const Skin& skin, const glm::mat4* m, std::size_t begin, std::size_t end, float* pos, float* nrm, int runtime_n) {
+  using namespace simd;  // NOLINT(google-build-using-namespace): F4 and its four operations
   const int per = N > 0 ? N : runtime_n;
   const auto [joints, weights, bind, bind_n] = vertex_arrays(skin);
+  alignas(16) float out[4];
   for (std::size_t v = begin; v < end; ++v) {
     const std::uint16_t* jv = joints + v * static_cast<std::size_t>(per);
     const float* wv = weights + v * static_cast<std::size_t>(per);
-    glm::vec4 c0 = m[jv[0]][0] * wv[0], c1 = m[jv[0]][1] * wv[0], c2 = m[jv[0]][2] * wv[0], c3 = m[jv[0]][3] * wv[0];
+    const float* a0 = &m[jv[0]][0][0];
+    const F4 w0 = splat4(wv[0]);
+    F4 c0 = mul4(load4(a0), w0), c1 = mul4(load4(a0 + 4), w0), c2 = mul4(load4(a0 + 8), w0), c3 = mul4(load4(a0 + 12), w0);
     for (int k = 1; k < per; ++k) {
-      const glm::mat4& a = m[jv[k]];
-      const float w = wv[k];
-      c0 += a[0] * w;
-      c1 += a[1] * w;
-      c2 += a[2] * w;
-      c3 += a[3] * w;
+      const float* a = &m[jv[k]][0][0];
+      const F4 w = splat4(wv[k]);
+      c0 = add4(c0, mul4(load4(a), w));
+      c1 = add4(c1, mul4(load4(a + 4), w));
+      c2 = add4(c2, mul4(load4(a + 8), w));
+      c3 = add4(c3, mul4(load4(a + 12), w));
     }
     const glm::vec3 p = bind[v];
-    const glm::vec4 q = c0 * p.x + c1 * p.y + c2 * p.z + c3;
-    pos[3 * v] = q.x;
-    pos[3 * v + 1] = q.y;
-    pos[3 * v + 2] = q.z;
+    store4(out, add4(add4(add4(mul4(c0, splat4(p.x)), mul4(c1, splat4(p.y))), mul4(c2, splat4(p.z))), c3));
+    pos[3 * v] = out[0];
+    pos[3 * v + 1] = out[1];
+    pos[3 * v + 2] = out[2];
     if (nrm != nullptr && bind_n != nullptr) {
       const glm::vec3 b = bind_n[v];
-      glm::vec3 r = glm::vec3(c0 * b.x + c1 * b.y + c2 * b.z);
+      store4(out, add4(add4(mul4(c0, splat4(b.x)), mul4(c1, splat4(b.y))), mul4(c2, splat4(b.z))));
+      glm::vec3 r(out[0], out[1], out[2]);
       const float len2 = glm::dot(r, r);
       r = len2 > 0.0F ? r / std::sqrt(len2) : r;
       nrm[3 * v] = r.x;
