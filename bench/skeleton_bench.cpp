@@ -3,7 +3,8 @@
 // Skeletons natively (the benchmark set): local-to-model for 1000 skeletons of 64 joints;
 // linear blend and dual quaternion skinning of 4 influences in vertices per second on 1 and 2
 // threads; IK in time per solve for a 10-joint chain to 1e-3 of its length over 200 random
-// reachable targets (every solver; mean sweeps as a counter) and two-bone per solve. The fixtures are
+// reachable targets (every solver; mean sweeps as a counter), the same solvers tracking a moving
+// target from their last pose (as in a game), and two-bone per solve. The fixtures are
 // in skeleton_fixtures.h, which the wasm benchmark shares.
 #include <benchmark/benchmark.h>
 
@@ -94,6 +95,35 @@ BENCHMARK(BM_IkFabrikAristidou2011_Chain10)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_IkJacobianTransposeWolovich1984_Chain10)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_IkDlsWampler1986_Chain10)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_IkSdlsBuss2005_Chain10)->Unit(benchmark::kMicrosecond);
+
+// How IK runs in a game or the studio: the target moves a little each frame (a circle of radius 0.6
+// m at 60 steps a turn, tilted) and each solve starts from the last one's pose.
+void run_tracking(benchmark::State& state, Solver solve) {
+  const ChainCase& c = chain10();
+  std::vector<glm::mat4> model(10);
+  Pose pose = c.skeleton.rest_pose();
+  local_to_model(c.skeleton, pose, model);
+  std::size_t i = 0;
+  std::int64_t sweeps = 0, reached = 0;
+  for (auto _ : state) {
+    const float a = 6.2831853F * static_cast<float>(i++ % 60) / 60.0F;
+    const glm::vec3 target(0.6F * std::cos(a), 0.3F + 0.2F * std::sin(a), 0.6F * std::sin(a));
+    const IkResult r = solve(c.skeleton, IkChain{c.chain}, target, chain10_settings(), pose, model);
+    sweeps += r.iterations;
+    reached += r.reached ? 1 : 0;
+    benchmark::DoNotOptimize(pose.rotation.data());
+  }
+  state.counters["mean_iterations"] = static_cast<double>(sweeps) / static_cast<double>(state.iterations());
+  state.counters["reached"] = static_cast<double>(reached) / static_cast<double>(state.iterations());
+}
+void BM_IkCcdWang1991_Chain10_Tracking(benchmark::State& state) { run_tracking(state, &solve_ccd_wang1991); }
+void BM_IkFabrikAristidou2011_Chain10_Tracking(benchmark::State& state) { run_tracking(state, &solve_fabrik_aristidou2011); }
+void BM_IkDlsWampler1986_Chain10_Tracking(benchmark::State& state) { run_tracking(state, &solve_dls_wampler1986); }
+void BM_IkSdlsBuss2005_Chain10_Tracking(benchmark::State& state) { run_tracking(state, &solve_sdls_buss2005); }
+BENCHMARK(BM_IkCcdWang1991_Chain10_Tracking)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_IkFabrikAristidou2011_Chain10_Tracking)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_IkDlsWampler1986_Chain10_Tracking)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_IkSdlsBuss2005_Chain10_Tracking)->Unit(benchmark::kMicrosecond);
 
 void BM_IkTwoBone(benchmark::State& state) {
   const Skeleton& s = leg().skeleton;
