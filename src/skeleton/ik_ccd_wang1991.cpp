@@ -20,10 +20,7 @@ IkResult solve_ccd_wang1991(const Skeleton& skeleton, const IkChain& chain, cons
       // From the joint next to the effector back to the root; each turn carries the effector along,
       // and the chain is brought up to date once per sweep.
       glm::vec3 effector = c.effector();
-      for (std::size_t k = n - 1; k-- > 0;) {
-        const glm::vec3 origin = c.position(k);
-        c.turn_carrying(k, rotation_between(effector - origin, target - origin), effector);
-      }
+      for (std::size_t k = n - 1; k-- > 0;) c.aim_carrying(k, target, effector);
       c.follow(0);
       const float before = e;
       e = glm::length(c.effector() - target);

@@ -11,6 +11,7 @@
 // chain is kept as long as it is uniform (a non-uniform scale above a turning joint would shear, which
 // decompose() cannot represent either).
 #include <array>
+#include <cmath>
 #include <new>
 #include <span>
 #include <vector>
@@ -87,6 +88,28 @@ class ChainState {
     const glm::quat before = r_[i];
     set_local(i, local_after(i, turn));
     point = p_[i] + (r_[i] * glm::conjugate(before)) * (point - p_[i]);
+  }
+
+  /// CCD's turn of joint i: the shortest rotation pointing `point` (the effector) at `target` about
+  /// joint i's origin, with the effector moved along. On a free joint the turned effector is placed
+  /// straight onto the line towards the target at its old distance (which is where the rotation puts
+  /// it), sharing the rotation's square root: the chain of dependent operations from one turn to the
+  /// next is what a CCD sweep's time is.
+  void aim_carrying(std::size_t i, const glm::vec3& target, glm::vec3& point) noexcept {
+    const JointLimit* limit = chain_.limit(i);
+    const glm::vec3 from = point - p_[i], to = target - p_[i];
+    const float a2 = glm::dot(from, from), b2 = glm::dot(to, to);
+    const float ab = std::sqrt(a2 * b2);
+    const float d = glm::dot(from, to);
+    if (!(ab > 0.0F) || d < -0.999999F * ab || (limit != nullptr && (limit->kind != JointLimit::Kind::Free || limit->stiffness > 0.0F))) {
+      turn_carrying(i, rotation_between(from, to), point);
+      return;
+    }
+    const glm::vec3 c = glm::cross(from, to);
+    const glm::quat turn = glm::normalize(glm::quat(ab + d, c.x, c.y, c.z));  // as rotation_between()
+    r_[i] = glm::normalize(turn * r_[i]);
+    local_[i] = glm::conjugate(parent_rotation(i)) * r_[i];
+    point = p_[i] + to * (ab / b2);  // |from| / |to| = ab / b2
   }
 
   /// The local rotation turning joint i by `turn` would give it (stiffness and limit applied).
