@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iterator>
 #include <iostream>
 #include <optional>
@@ -65,6 +66,15 @@ Result<std::vector<double>> finite_numbers(const std::string& text, std::size_t 
   auto v = parse_number_list(text);
   if (!v) return tl::unexpected(v.error().within(option));
   if (v->size() != count) return fail(option + ": expected " + shape + ", found " + std::to_string(v->size()) + " numbers");
+  // Solved in float: a number past a million (metres, or a quaternion component) is a mistake, and
+  // past float's range it would turn into infinity.
+  for (std::size_t i = 0; i < v->size(); ++i) {
+    if (std::abs((*v)[i]) > 1e6) {
+      char shown[32];
+      std::snprintf(shown, sizeof shown, "%g", (*v)[i]);
+      return fail(option + ": item " + std::to_string(i) + ": " + shown + " is out of range (at most 1e6 in size)");
+    }
+  }
   return v;
 }
 

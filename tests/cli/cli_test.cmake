@@ -196,6 +196,7 @@ file(WRITE ${TMP}/ik-typo.json "{\"format\": \"kinema-ik-chain\", \"version\": 1
 expect(RC 2 OUT "^$" ERR "ik-typo.json: joints.1..translaton: not a field here" ARGS ik ${TMP}/ik-typo.json --target 1,1,0)
 expect(RC 2 OUT "^$" ERR "--target: item 1: \"nan\" is not a finite number" ARGS ik ${SCENES}/ik/chain10.json --target 1,nan,0)
 expect(RC 2 OUT "^$" ERR "--target: expected x,y,z, found 2 numbers" ARGS ik ${SCENES}/ik/chain10.json --target 1,0)
+expect(RC 2 OUT "^$" ERR "--target: item 0: .* is out of range .at most 1e6 in size." ARGS ik ${SCENES}/ik/chain10.json --target 1e39,0,0)
 expect(RC 2 OUT "^$" ERR "--orientation: expected a non-zero quaternion" ARGS ik ${SCENES}/ik/chain10.json --target 1,0,0 --orientation 0,0,0,0)
 expect(RC 2 OUT "^$" ERR "--solver: expected ccd, fabrik" ARGS ik ${SCENES}/ik/chain10.json --target 1,0,0 --solver newton)
 expect(RC 2 OUT "^$" ERR "two-bone IK takes exactly 3" ARGS ik ${SCENES}/ik/arm.json --target 1,0,0 --solver two-bone)
