@@ -10,11 +10,11 @@
 #include <sstream>
 
 #include "kinema/core/format.h"
+#include "kinema/core/math.h"
 
 namespace kinema {
 namespace {
 
-bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);

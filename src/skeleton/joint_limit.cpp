@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "kinema/core/math.h"
 #include "kinema/core/portable_math.h"
 
 namespace kinema::skeleton {
@@ -53,18 +54,17 @@ glm::quat clamp_offset(const JointLimit& limit, const glm::quat& offset) noexcep
 }  // namespace
 
 Status validate(const JointLimit& limit) {
-  const auto finite3 = [](const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
   const auto angle = [](float a) { return std::isfinite(a) && a >= -kPi - kAngleSlack && a <= kPi + kAngleSlack; };
   if (!(limit.stiffness >= 0.0F && limit.stiffness <= 1.0F)) return fail("stiffness: expected a number from 0 to 1");
   if (limit.kind == JointLimit::Kind::Free) return {};
-  if (!finite3(limit.axis) || glm::length(limit.axis) < 1e-6F) return fail("axis: expected a finite, non-zero direction");
+  if (!finite(limit.axis) || glm::length(limit.axis) < 1e-6F) return fail("axis: expected a finite, non-zero direction");
   if (limit.kind == JointLimit::Kind::Hinge) {
     if (!angle(limit.min)) return fail("min: expected an angle from -pi to pi (radians)");
     if (!angle(limit.max)) return fail("max: expected an angle from -pi to pi (radians)");
     if (limit.min > limit.max) return fail("min: " + std::to_string(limit.min) + " is above max " + std::to_string(limit.max));
     return {};
   }
-  if (!finite3(limit.up) || glm::length(glm::cross(glm::normalize(limit.axis), limit.up)) < 1e-6F) {
+  if (!finite(limit.up) || glm::length(glm::cross(glm::normalize(limit.axis), limit.up)) < 1e-6F) {
     return fail("up: expected a finite direction not along the axis");
   }
   for (int i = 0; i < 2; ++i) {

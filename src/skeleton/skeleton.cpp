@@ -5,6 +5,8 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "kinema/core/math.h"
+
 namespace kinema::skeleton {
 namespace {
 
@@ -13,7 +15,6 @@ std::string joint_label(const RawSkeleton& raw, std::size_t i) {
   return "joints[" + std::to_string(i) + "]" + (name.empty() ? "" : " (" + name + ")");
 }
 
-bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 }  // namespace
 

@@ -9,13 +9,13 @@
 #include "core/simd4.h"
 #include "kinema/core/assert.h"
 #include "kinema/core/format.h"
+#include "kinema/core/math.h"
 
 #include <glm/gtc/quaternion.hpp>
 
 namespace kinema::skeleton {
 namespace {
 
-bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 std::string influence_at(const RawSkin& raw, std::size_t v, int k) {
   std::string s = "vertex " + std::to_string(v) + " influence " + std::to_string(k);

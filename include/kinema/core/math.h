@@ -6,6 +6,7 @@
 // (x, y, z, w). GLM stores a quaternion as (w, x, y, z) internally; use to_xyzw/from_xyzw at every
 // boundary (files, JavaScript) so that the order never leaks.
 #include <array>
+#include <cmath>
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
@@ -30,5 +31,14 @@ inline std::array<double, 4> to_xyzw(const Quat& q) { return {q.x, q.y, q.z, q.w
 
 /// The quaternion whose glTF/three.js components are (x, y, z, w).
 inline Quat from_xyzw(double x, double y, double z, double w) { return Quat(w, x, y, z); }
+
+/// Every component of v finite (no NaN, no infinity): what the readers and builders check.
+template <glm::length_t D, class T, glm::qualifier Q>
+bool finite(const glm::vec<D, T, Q>& v) noexcept {
+  for (glm::length_t i = 0; i < D; ++i) {
+    if (!std::isfinite(v[i])) return false;
+  }
+  return true;
+}
 
 }  // namespace kinema
