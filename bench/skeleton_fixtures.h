@@ -12,6 +12,7 @@
 
 #include "kinema/core/random.h"
 #include "kinema/skeleton/ik.h"
+#include "kinema/skeleton/ik_solvers.h"
 #include "kinema/skeleton/pose.h"
 #include "kinema/skeleton/skin.h"
 
@@ -98,7 +99,7 @@ inline const ChainCase& chain10() {
   return c;
 }
 
-using Solver = IkResult (*)(const Skeleton&, const IkChain&, const IkGoal&, const IkSettings&, Pose&, std::span<glm::mat4>);
+using Solver = IkChainSolver;
 
 /// The chain's IK settings: to 1e-3 of its length, up to 1000 sweeps.
 inline IkSettings chain10_settings() {

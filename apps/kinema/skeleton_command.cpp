@@ -2,10 +2,8 @@
 // SPDX-FileCopyrightText: Kinema contributors
 #include "skeleton_command.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <iterator>
 #include <iostream>
 #include <optional>
 
@@ -13,13 +11,8 @@
 
 #include "kinema/skeleton/clip_binding.h"
 #include "kinema/skeleton/gltf_character.h"
-#include "kinema/skeleton/ik_ccd_wang1991.h"
 #include "kinema/skeleton/ik_chain_file.h"
-#include "kinema/skeleton/ik_dls_wampler1986.h"
-#include "kinema/skeleton/ik_fabrik_aristidou2011.h"
-#include "kinema/skeleton/ik_jacobian_transpose_wolovich1984.h"
-#include "kinema/skeleton/ik_sdls_buss2005.h"
-#include "kinema/skeleton/ik_two_bone.h"
+#include "kinema/skeleton/ik_solvers.h"
 #include "kinema/skeleton/pose.h"
 #include "parse.h"
 
@@ -99,7 +92,7 @@ CLI::App* add_ik_command(CLI::App& app, IkOptions& o) {
   cmd->add_option("file", o.file, "a kinema-ik-chain .json file")->required();
   cmd->add_option("--target", o.targets, "x,y,z in model space (metres); once per end effector of a tree")->required()->expected(1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_option("--orientation", o.orientation, "x,y,z,w: the effector joint's model rotation");
-  cmd->add_option("--solver", o.solver, "ccd, fabrik (default), jacobian-transpose, dls, sdls or two-bone");
+  cmd->add_option("--solver", o.solver, skeleton::ik_solver_names() + " (default fabrik)");
   cmd->add_option("--tolerance", o.tolerance, "metres (default 0.001)");
   cmd->add_option("--max-iterations", o.max_iterations, "sweeps or steps at most (default 100)");
   return cmd;
@@ -107,17 +100,8 @@ CLI::App* add_ik_command(CLI::App& app, IkOptions& o) {
 
 int run_ik_command(const IkOptions& o) {
   const auto ik_error = [](const std::string& m) { return error(m, "ik"); };
-  using Solver = skeleton::IkResult (*)(const skeleton::Skeleton&, const skeleton::IkChain&, const skeleton::IkGoal&,
-                                        const skeleton::IkSettings&, skeleton::Pose&, std::span<glm::mat4>);
-  const std::pair<const char*, Solver> solvers[] = {{"ccd", &skeleton::solve_ccd_wang1991},
-                                                    {"fabrik", &skeleton::solve_fabrik_aristidou2011},
-                                                    {"jacobian-transpose", &skeleton::solve_jacobian_transpose_wolovich1984},
-                                                    {"dls", &skeleton::solve_dls_wampler1986},
-                                                    {"sdls", &skeleton::solve_sdls_buss2005},
-                                                    {"two-bone", nullptr}};
-  const auto* chosen = std::find_if(std::begin(solvers), std::end(solvers), [&](const auto& s) { return o.solver == s.first; });
-  if (chosen == std::end(solvers)) {
-    return ik_error("--solver: expected ccd, fabrik, jacobian-transpose, dls, sdls or two-bone, found \"" + o.solver + "\"");
+  if (skeleton::find_ik_solver(o.solver) == nullptr) {
+    return ik_error("--solver: expected " + skeleton::ik_solver_names() + ", found \"" + o.solver + "\"");
   }
   if (!(o.tolerance > 0.0) || !std::isfinite(o.tolerance)) return ik_error("--tolerance: expected a positive number of metres");
   if (o.max_iterations < 1 || o.max_iterations > 1'000'000) return ik_error("--max-iterations: expected a whole number from 1 to 1000000");
@@ -142,39 +126,19 @@ int run_ik_command(const IkOptions& o) {
     return ik_error("--target: " + o.file + " has " + std::to_string(effectors) + " end effector" + (effectors == 1 ? "" : "s") +
                     "; give as many targets, found " + std::to_string(goals.size()));
   }
-  const bool many_at_once = o.solver == "jacobian-transpose" || o.solver == "dls" || o.solver == "sdls" || o.solver == "fabrik";
-  if (effectors > 1 && !many_at_once) {
-    return ik_error("--solver " + o.solver + ": a tree needs a solver of every effector at once (fabrik, jacobian-transpose, dls or sdls)");
-  }
   const skeleton::IkChain chain = file->chain();
   if (auto ok = skeleton::validate_chain(file->skeleton, chain); !ok) return ik_error(o.file + ": " + ok.error().message);
-  if (chosen->second == nullptr && file->skeleton.joint_count() != 3) {
-    return ik_error("--solver two-bone: " + o.file + " has " + std::to_string(file->skeleton.joint_count()) + " joints; two-bone IK takes exactly 3");
-  }
   skeleton::IkSettings settings;
   settings.tolerance = static_cast<float>(o.tolerance);
   settings.max_iterations = o.max_iterations;
   skeleton::Pose pose = file->skeleton.rest_pose();
   std::vector<glm::mat4> model(file->skeleton.joint_count());
   skeleton::local_to_model(file->skeleton, pose, model);
-  skeleton::IkResult r;
-  if (effectors > 1) {
-    std::vector<skeleton::IkEffector> all;
-    for (std::size_t k = 0; k < effectors; ++k) all.push_back({file->chain(k), goals[k], 1.0F});
-    using Many = skeleton::IkResult (*)(const skeleton::Skeleton&, std::span<const skeleton::IkEffector>, const skeleton::IkSettings&,
-                                        skeleton::Pose&, std::span<glm::mat4>);
-    const Many many = o.solver == "dls"      ? Many(&skeleton::solve_dls_wampler1986)
-                      : o.solver == "sdls"   ? Many(&skeleton::solve_sdls_buss2005)
-                      : o.solver == "fabrik" ? Many(&skeleton::solve_fabrik_tree_aristidou2011)
-                                             : Many(&skeleton::solve_jacobian_transpose_wolovich1984);
-    r = many(file->skeleton, all, settings, pose, model);
-  } else if (chosen->second != nullptr) {
-    r = chosen->second(file->skeleton, chain, goal, settings, pose, model);
-  } else {
-    skeleton::TwoBoneSettings two;
-    two.tolerance = settings.tolerance;
-    r = skeleton::solve_two_bone(file->skeleton, chain, goal, two, pose, model);
-  }
+  std::vector<skeleton::IkEffector> all;
+  for (std::size_t k = 0; k < effectors; ++k) all.push_back({file->chain(k), goals[k], 1.0F});
+  auto solved = skeleton::solve_ik(o.solver, file->skeleton, all, settings, pose, model);
+  if (!solved) return ik_error("--solver " + o.solver + ": " + solved.error().message + " (" + o.file + ")");
+  const skeleton::IkResult& r = *solved;
   json out;
   out["solver"] = o.solver;
   out["reached"] = r.reached;

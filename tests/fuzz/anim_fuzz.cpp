@@ -14,11 +14,8 @@
 #include "kinema/anim/gltf.h"
 #include "kinema/skeleton/clip_binding.h"
 #include "kinema/skeleton/gltf_character.h"
-#include "kinema/skeleton/ik_ccd_wang1991.h"
 #include "kinema/skeleton/ik_chain_file.h"
-#include "kinema/skeleton/ik_dls_wampler1986.h"
-#include "kinema/skeleton/ik_fabrik_aristidou2011.h"
-#include "kinema/skeleton/ik_jacobian_transpose_wolovich1984.h"
+#include "kinema/skeleton/ik_solvers.h"
 #include "kinema/skeleton/ik_sdls_buss2005.h"
 #include "kinema/skeleton/pose.h"
 
@@ -58,14 +55,14 @@ void pose_and_skin(const kinema::anim::GltfAnimations& file) {
 
 void solve_every_way(const kinema::skeleton::IkChainFile& file) {
   using namespace kinema::skeleton;
-  using Solver = IkResult (*)(const Skeleton&, const IkChain&, const IkGoal&, const IkSettings&, Pose&, std::span<glm::mat4>);
   if (file.paths.empty()) return;
   const IkChain chain = file.chain();
   if (!validate_chain(file.skeleton, chain)) return;
   IkSettings settings;
   settings.max_iterations = 20;
-  for (Solver solve : {Solver(&solve_ccd_wang1991), Solver(&solve_fabrik_aristidou2011), Solver(&solve_jacobian_transpose_wolovich1984),
-                       Solver(&solve_dls_wampler1986), Solver(&solve_sdls_buss2005)}) {
+  for (const IkSolverEntry& solver : ik_solvers()) {
+    if (solver.joints != 0) continue;  // two-bone takes three joints exactly
+    const IkChainSolver solve = solver.chain;
     Pose pose = file.skeleton.rest_pose();
     std::vector<glm::mat4> model(file.skeleton.joint_count());
     local_to_model(file.skeleton, pose, model);

@@ -18,6 +18,7 @@
 #include "kinema/skeleton/ik_jacobian_transpose_wolovich1984.h"
 #include "kinema/skeleton/ik_recipes.h"
 #include "kinema/skeleton/ik_sdls_buss2005.h"
+#include "kinema/skeleton/ik_solvers.h"
 #include "kinema/skeleton/ik_two_bone.h"
 #include "kinema/skeleton/pose.h"
 
@@ -53,7 +54,7 @@ glm::vec3 random_in_ball(Pcg32& rng, float radius) {
   }
 }
 
-using Solver = IkResult (*)(const Skeleton&, const IkChain&, const IkGoal&, const IkSettings&, Pose&, std::span<glm::mat4>);
+using Solver = IkChainSolver;
 
 // On random targets (reachable and not): `reached` is exactly error <= tolerance, and the error is
 // the effector's distance measured again from the returned pose by forward kinematics.

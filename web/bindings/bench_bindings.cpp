@@ -14,11 +14,6 @@
 #include "curve_fixtures.h"
 #include "kinema/particles/integrate.h"
 #include "kinema/particles/scene_json.h"
-#include "kinema/skeleton/ik_ccd_wang1991.h"
-#include "kinema/skeleton/ik_dls_wampler1986.h"
-#include "kinema/skeleton/ik_fabrik_aristidou2011.h"
-#include "kinema/skeleton/ik_jacobian_transpose_wolovich1984.h"
-#include "kinema/skeleton/ik_sdls_buss2005.h"
 #include "kinema/skeleton/ik_two_bone.h"
 #include "particles_fixtures.h"
 #include "skeleton_fixtures.h"
@@ -199,13 +194,11 @@ int skeleton_skin_vertices() { return static_cast<int>(bench::big_skin().vertex_
 // `solves` solves of the 10-joint chain by solver k (0 CCD, 1 FABRIK, 2 Jacobian transpose, 3 DLS,
 // 4 SDLS): the sweeps they took in all.
 double skeleton_ik(int k, int solves) {
-  static const bench::Solver solvers[] = {&skeleton::solve_ccd_wang1991, &skeleton::solve_fabrik_aristidou2011,
-                                          &skeleton::solve_jacobian_transpose_wolovich1984, &skeleton::solve_dls_wampler1986,
-                                          &skeleton::solve_sdls_buss2005};
+  const bench::Solver solve = skeleton::ik_solvers()[static_cast<std::size_t>(k)].chain;  // the registry's order
   skeleton::Pose pose;
   std::vector<glm::mat4> model(10);
   double sweeps = 0.0;
-  for (int i = 0; i < solves; ++i) sweeps += bench::chain10_solve(solvers[k], static_cast<std::size_t>(i), pose, model).iterations;
+  for (int i = 0; i < solves; ++i) sweeps += bench::chain10_solve(solve, static_cast<std::size_t>(i), pose, model).iterations;
   return sweeps;
 }
 

@@ -24,14 +24,9 @@
 #include "kinema/skeleton/clip_binding.h"
 #include "kinema/skeleton/gltf_character.h"
 #include "kinema/skeleton/ik_aim.h"
-#include "kinema/skeleton/ik_ccd_wang1991.h"
 #include "kinema/skeleton/ik_chain_file.h"
-#include "kinema/skeleton/ik_dls_wampler1986.h"
-#include "kinema/skeleton/ik_fabrik_aristidou2011.h"
-#include "kinema/skeleton/ik_jacobian_transpose_wolovich1984.h"
 #include "kinema/skeleton/ik_recipes.h"
-#include "kinema/skeleton/ik_sdls_buss2005.h"
-#include "kinema/skeleton/ik_two_bone.h"
+#include "kinema/skeleton/ik_solvers.h"
 #include "kinema/skeleton/pose.h"
 
 namespace kinema::web {
@@ -97,11 +92,8 @@ class IkRig {
 
   /// One solve from the current pose towards the targets: '' or what is wrong with the request.
   std::string solve(const std::string& solver, float tolerance, int max_iterations) {
-    IkSettings settings;
-    settings.tolerance = tolerance;
-    settings.max_iterations = max_iterations;
-    auto r = run(solver, settings, pose_, model_);
-    if (!r) return r.error();
+    auto r = run(solver, settings_of(tolerance, max_iterations), pose_, model_);
+    if (!r) return r.error().message;
     last_ = *r;
     return "";
   }
@@ -112,9 +104,7 @@ class IkRig {
   /// Microseconds per solve from the current pose (which is left as it was), the median of `repeats`
   /// batches of solves long enough for the clock; -1 for a bad request.
   double time_solve(const std::string& solver, float tolerance, int max_iterations, int repeats) {
-    IkSettings settings;
-    settings.tolerance = tolerance;
-    settings.max_iterations = max_iterations;
+    const IkSettings settings = settings_of(tolerance, max_iterations);
     std::vector<double> batches;
     Pose pose;
     std::vector<glm::mat4> model;
@@ -164,32 +154,17 @@ class IkRig {
   }
 
  private:
-  using Outcome = tl::expected<IkResult, std::string>;
-  Outcome run(const std::string& solver, const IkSettings& settings, Pose& pose, std::vector<glm::mat4>& model) const {
-    const Skeleton& s = file_.skeleton;
-    if (file_.paths.size() > 1) {
-      std::vector<IkEffector> all;
-      for (std::size_t k = 0; k < file_.paths.size(); ++k) all.push_back({file_.chain(k), goals_[k], 1.0F});
-      if (solver == "dls") return solve_dls_wampler1986(s, all, settings, pose, model);
-      if (solver == "sdls") return solve_sdls_buss2005(s, all, settings, pose, model);
-      if (solver == "jacobian-transpose") return solve_jacobian_transpose_wolovich1984(s, all, settings, pose, model);
-      if (solver == "fabrik") return solve_fabrik_tree_aristidou2011(s, all, settings, pose, model);
-      return tl::unexpected(std::string("a tree needs a solver of every effector at once (fabrik, jacobian-transpose, dls or sdls)"));
-    }
-    const IkChain chain = file_.chain();
-    const IkGoal& goal = goals_[0];
-    if (solver == "ccd") return solve_ccd_wang1991(s, chain, goal, settings, pose, model);
-    if (solver == "fabrik") return solve_fabrik_aristidou2011(s, chain, goal, settings, pose, model);
-    if (solver == "jacobian-transpose") return solve_jacobian_transpose_wolovich1984(s, chain, goal, settings, pose, model);
-    if (solver == "dls") return solve_dls_wampler1986(s, chain, goal, settings, pose, model);
-    if (solver == "sdls") return solve_sdls_buss2005(s, chain, goal, settings, pose, model);
-    if (solver == "two-bone") {
-      if (chain.joints.size() != 3) return tl::unexpected(std::string("two-bone IK takes a chain of exactly 3 joints"));
-      TwoBoneSettings two;
-      two.tolerance = settings.tolerance;
-      return solve_two_bone(s, chain, goal, two, pose, model);
-    }
-    return tl::unexpected("unknown solver \"" + solver + "\"");
+  static IkSettings settings_of(float tolerance, int max_iterations) {
+    IkSettings settings;
+    settings.tolerance = tolerance;
+    settings.max_iterations = max_iterations;
+    return settings;
+  }
+
+  Result<IkResult> run(const std::string& solver, const IkSettings& settings, Pose& pose, std::vector<glm::mat4>& model) const {
+    std::vector<IkEffector> all;
+    for (std::size_t k = 0; k < file_.paths.size(); ++k) all.push_back({file_.chain(k), goals_[k], 1.0F});
+    return solve_ik(solver, file_.skeleton, all, settings, pose, model);
   }
 
   IkChainFile file_;
@@ -233,9 +208,9 @@ class Figure {
     samplers_.clear();
     for (const anim::Clip& clip : c_.clips) samplers_.emplace_back(c_.skeleton, clip);
     model_.resize(c_.skeleton.joint_count());
-    find_rig();
     pose_ = c_.skeleton.rest_pose();
     local_to_model(c_.skeleton, pose_, model_);
+    find_rig();  // on the rest pose's model matrices
     return "";
   }
   int clip_count() const { return static_cast<int>(c_.clips.size()); }
@@ -356,8 +331,9 @@ class Figure {
   }
   // The glTF sample figures' names (CesiumMan, RiggedFigure): leg_joint_{L,R}_{1,2,3} (hip, knee,
   // ankle), torso_joint_{1,2,3} and neck_joint_{1,2} (the spine to the head), arm_joint_L_* (the
-  // last of them the wrist).
+  // last of them the wrist). model_ must hold the rest pose's matrices.
   void find_rig() {
+    const auto at = [&](int j) { return glm::vec3(model_[static_cast<std::size_t>(j)][3]); };
     legs_.clear();
     spine_.clear();
     weights_.clear();
@@ -380,9 +356,9 @@ class Figure {
       pelvis_ = pelvis;
       // The figure faces where its toes point from its ankles (leg_joint_L_5 from leg_joint_L_3), and
       // its knees bend that way; without toes, the way its rest knee stands off the hip-ankle line.
-      const glm::vec3 hip(model_of_rest(legs_[0][0])), knee(model_of_rest(legs_[0][1])), ankle(model_of_rest(legs_[0][2]));
+      const glm::vec3 hip = at(legs_[0][0]), knee = at(legs_[0][1]), ankle = at(legs_[0][2]);
       const int toe = find_suffix("leg_joint_L_5");
-      glm::vec3 forward = toe >= 0 ? model_of_rest(toe) - ankle : glm::vec3(0.0F);
+      glm::vec3 forward = toe >= 0 ? at(toe) - ankle : glm::vec3(0.0F);
       forward.y = 0.0F;
       if (glm::length(forward) < 1e-5F) {
         const glm::vec3 n = glm::normalize(ankle - hip);
@@ -403,7 +379,7 @@ class Figure {
     }
     if (!spine_.empty()) {
       // The head looks along the figure's facing (the knees' side), its up along +y.
-      const glm::quat rest = rest_model_rotation(spine_.back());
+      const glm::quat rest = model_rotation(model_, spine_.back());
       aim_.forward = glm::inverse(rest) * knee_pole_;
       aim_.up = glm::inverse(rest) * glm::vec3(0, 1, 0);
       aim_.pole = glm::vec3(0, 1, 0);
@@ -414,16 +390,6 @@ class Figure {
     for (std::size_t j = 0; j < c_.skeleton.joint_count(); ++j) {
       if (c_.skeleton.names()[j].find("arm_joint_L") != std::string::npos) wrist_ = static_cast<int>(j);
     }
-  }
-  glm::vec3 model_of_rest(int j) const {
-    std::vector<glm::mat4> m(c_.skeleton.joint_count());
-    local_to_model(c_.skeleton, c_.skeleton.rest_pose(), m);
-    return glm::vec3(m[static_cast<std::size_t>(j)][3]);
-  }
-  glm::quat rest_model_rotation(int j) const {
-    std::vector<glm::mat4> m(c_.skeleton.joint_count());
-    local_to_model(c_.skeleton, c_.skeleton.rest_pose(), m);
-    return model_rotation(m, j);
   }
 
   Character c_;
