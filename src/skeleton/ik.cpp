@@ -102,19 +102,27 @@ void measure(const IkChain& chain, const IkGoal& goal, std::span<const glm::mat4
   result.reached = result.error <= settings.tolerance && result.angular_error <= settings.angular_tolerance;
 }
 
-void SavedRotations::save(std::span<const int> joints, const Pose& pose) {
+BestPose::BestPose(std::span<const int> joints, const Pose& pose, float error) : joints_(joints), error_(error) { save(pose); }
+
+void BestPose::save(const Pose& pose) {
   saved_.clear();
-  for (const int j : joints) saved_.emplace_back(j, pose.rotation[static_cast<std::size_t>(j)]);
+  for (const int j : joints_) saved_.push_back(pose.rotation[static_cast<std::size_t>(j)]);
 }
 
-void SavedRotations::restore(const Skeleton& skeleton, Pose& pose, std::span<glm::mat4> model) const noexcept {
-  for (const auto& [j, q] : saved_) pose.rotation[static_cast<std::size_t>(j)] = q;
-  int covered_end = -1;
-  for (const auto& [j, q] : saved_) {
-    if (j < covered_end) continue;
-    local_to_model(skeleton, pose, j, model);
-    covered_end = skeleton.subtree_end(static_cast<std::size_t>(j));
+void BestPose::offer(const Pose& pose, float error) {
+  if (error < error_) {
+    error_ = error;
+    save(pose);
+    stalled_ = 0;
+  } else {
+    ++stalled_;
   }
+}
+
+void BestPose::restore_if_better(float error, const Skeleton& skeleton, Pose& pose, std::span<glm::mat4> model) const noexcept {
+  if (!(error_ < error)) return;
+  for (std::size_t k = 0; k < joints_.size(); ++k) pose.rotation[static_cast<std::size_t>(joints_[k])] = saved_[k];
+  local_to_model(skeleton, pose, joints_, model);
 }
 
 }  // namespace kinema::skeleton

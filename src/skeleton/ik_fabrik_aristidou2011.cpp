@@ -141,24 +141,15 @@ IkResult solve_fabrik_aristidou2011(const Skeleton& skeleton, const IkChain& cha
       // With limits the positions are turned into (limited) rotations after every iteration, and
       // the next iteration starts from the positions the limited pose really has.
       // The best pose seen is kept: against limits the iterations need not improve every time.
-      SavedRotations best;
-      best.save(chain.joints, pose);
-      float best_error = error;
-      int stalled = 0;
-      while (error > settings.tolerance && r.iterations < settings.max_iterations && stalled < 5) {
+      BestPose best(chain.joints, pose, error);
+      while (error > settings.tolerance && r.iterations < settings.max_iterations && best.stalled() < 5) {
         ++r.iterations;
         reach_once(p, d, n, root, target);
         to_limited_rotations(skeleton, chain, p, pose, model);
         error = glm::length(p[n - 1] - target);
-        if (error < best_error) {
-          best_error = error;
-          best.save(chain.joints, pose);
-          stalled = 0;
-        } else {
-          ++stalled;
-        }
+        best.offer(pose, error);
       }
-      if (best_error < error) best.restore(skeleton, pose, model);
+      best.restore_if_better(error, skeleton, pose, model);
     } else {
       if (glm::length(target - root) >= reach) {
         // Unreachable: every joint on the line from the root towards the target.
@@ -232,13 +223,10 @@ IkResult solve_fabrik_tree_aristidou2011(const Skeleton& skeleton, std::span<con
     if (j != root) length[static_cast<std::size_t>(j)] = glm::length(glm::vec3(model[static_cast<std::size_t>(j)][3] - model[static_cast<std::size_t>(parent(j))][3]));
   }
   const glm::vec3 base(model[static_cast<std::size_t>(root)][3]);
-  SavedRotations best;
-  best.save(joints, pose);
   measure(effectors, model, settings, r);
-  float best_error = r.error;
-  int stalled = 0;
+  BestPose best(joints, pose, r.error);
   std::vector<glm::vec3> from, to;
-  while (r.error > settings.tolerance && r.iterations < settings.max_iterations && stalled < 5) {
+  while (r.error > settings.tolerance && r.iterations < settings.max_iterations && best.stalled() < 5) {
     ++r.iterations;
     for (const int j : joints) p[static_cast<std::size_t>(j)] = glm::vec3(model[static_cast<std::size_t>(j)][3]);
     // Backward: children before parents (reverse depth-first order); effectors on their targets,
@@ -284,15 +272,9 @@ IkResult solve_fabrik_tree_aristidou2011(const Skeleton& skeleton, std::span<con
       rotate_in_model_space(skeleton, j, turn, pose, model, limit_of[jj]);
     }
     measure(effectors, model, settings, r);
-    if (r.error < best_error) {
-      best_error = r.error;
-      best.save(joints, pose);
-      stalled = 0;
-    } else {
-      ++stalled;
-    }
+    best.offer(pose, r.error);
   }
-  if (best_error < r.error) best.restore(skeleton, pose, model);
+  best.restore_if_better(r.error, skeleton, pose, model);
   for (const IkEffector& f : effectors) orient_effector(skeleton, f.chain, f.goal, pose, model);
   measure(effectors, model, settings, r);
   return r;

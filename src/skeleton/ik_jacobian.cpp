@@ -100,11 +100,11 @@ IkResult solve_jacobian(const Skeleton& skeleton, std::span<const IkEffector> ef
 
   std::vector<int> turning_joints;
   for (const Mover& mv : movers) turning_joints.push_back(mv.joint);
-  // The best pose seen is kept (by its largest error): clamping to limits can make steps worse.
-  SavedRotations best;
-  best.save(turning_joints, pose);
+  // The best pose seen is kept (by its largest errors, a radian weighed as the reach): clamping to
+  // limits can make steps worse.
+  const auto score = [&] { return r.error + r.angular_error * static_cast<float>(sys.reach); };
   measure(effectors, model, settings, r);
-  float best_error = r.error + r.angular_error * static_cast<float>(sys.reach);
+  BestPose best(turning_joints, pose, score());
   while (!r.reached && r.iterations < settings.max_iterations) {
     ++r.iterations;
     // The axes of every angle, in model space, at the current pose.
@@ -162,32 +162,20 @@ IkResult solve_jacobian(const Skeleton& skeleton, std::span<const IkEffector> ef
         const auto c = static_cast<std::size_t>(mv.first_col + a);
         omega += axes[c] * static_cast<float>(dtheta[c]);
       }
-      if (mv.limit != nullptr) omega *= 1.0F - mv.limit->stiffness;
       const float angle = glm::length(omega);
       if (!(angle > 0.0F)) continue;
       const auto j = static_cast<std::size_t>(mv.joint);
       const int p = skeleton.parents()[j];
       const glm::quat parent = p < 0 ? glm::quat(1.0F, 0.0F, 0.0F, 0.0F) : model_rotation(model, p);
-      glm::quat local = glm::normalize(glm::inverse(parent) * portable::angle_axis(angle, omega / angle) * parent * pose.rotation[j]);
-      if (mv.limit != nullptr) local = clamp_to_limit(*mv.limit, skeleton.rest_pose().rotation[j], local);
-      pose.rotation[j] = local;
+      pose.rotation[j] = turned_local(skeleton, mv.joint, parent, pose.rotation[j], portable::angle_axis(angle, omega / angle), mv.limit);
     }
     // Forward kinematics from each topmost turning joint.
-    int covered_end = -1;
-    for (const Mover& mv : movers) {
-      if (mv.joint < covered_end) continue;
-      local_to_model(skeleton, pose, mv.joint, model);
-      covered_end = skeleton.subtree_end(static_cast<std::size_t>(mv.joint));
-    }
+    local_to_model(skeleton, pose, std::span<const int>(turning_joints), model);
     measure(effectors, model, settings, r);
-    const float now = r.error + r.angular_error * static_cast<float>(sys.reach);
-    if (now < best_error) {
-      best_error = now;
-      best.save(turning_joints, pose);
-    }
+    best.offer(pose, score());
   }
-  if (!r.reached && r.error + r.angular_error * static_cast<float>(sys.reach) > best_error) {
-    best.restore(skeleton, pose, model);
+  if (!r.reached) {
+    best.restore_if_better(score(), skeleton, pose, model);
     measure(effectors, model, settings, r);
   }
   return r;

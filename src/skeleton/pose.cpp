@@ -76,6 +76,16 @@ void local_to_model(const Skeleton& skeleton, const Pose& pose, int from, std::s
   }
 }
 
+void local_to_model(const Skeleton& skeleton, const Pose& pose, std::span<const int> from, std::span<glm::mat4> model,
+                    const glm::mat4& root) noexcept {
+  int covered_end = -1;
+  for (const int j : from) {
+    if (j < covered_end) continue;
+    local_to_model(skeleton, pose, j, model, root);
+    covered_end = skeleton.subtree_end(static_cast<std::size_t>(j));
+  }
+}
+
 void model_to_local(const Skeleton& skeleton, std::span<const glm::mat4> model, Pose& pose, const glm::mat4& root) noexcept {
   const std::size_t n = skeleton.joint_count();
   KINEMA_ASSERT(model.size() >= n, "model_to_local: model needs joint_count() matrices");

@@ -12,7 +12,6 @@
 // ik_sdls_buss2005.h, ik_two_bone.h, ik_aim.h.
 #include <optional>
 #include <span>
-#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -107,17 +106,27 @@ void orient_effector(const Skeleton& skeleton, const IkChain& chain, const IkGoa
 void measure(const IkChain& chain, const IkGoal& goal, std::span<const glm::mat4> model, const IkSettings& settings,
              IkResult& result) noexcept;
 
-/// Local rotations of some joints, kept to go back to: the best pose an iterative solver has seen,
-/// where limits keep its iterations from improving every time.
-class SavedRotations {
+/// The best pose an iterative solver has seen, where limits keep its iterations from improving every
+/// time: the local rotations of its joints at the lowest error offered, and how many offers have
+/// gone by since the last improvement (for the solvers' stall rule).
+class BestPose {
  public:
-  /// Keeps the rotations of `joints` (in ascending order, as chains and the Jacobian's joints are).
-  void save(std::span<const int> joints, const Pose& pose);
-  /// Puts them back and brings the model matrices of their subtrees up to date.
-  void restore(const Skeleton& skeleton, Pose& pose, std::span<glm::mat4> model) const noexcept;
+  /// Starts from the current rotations of `joints` (in ascending order, as chains and the Jacobian's
+  /// joints are; the caller keeps the array) and their error.
+  BestPose(std::span<const int> joints, const Pose& pose, float error);
+  /// Keeps the pose when `error` is below the best so far, else counts a stall.
+  void offer(const Pose& pose, float error);
+  [[nodiscard]] int stalled() const noexcept { return stalled_; }
+  /// Puts the best pose back, with the model matrices of the joints' subtrees, when its error is
+  /// below `error` (the current pose's).
+  void restore_if_better(float error, const Skeleton& skeleton, Pose& pose, std::span<glm::mat4> model) const noexcept;
 
  private:
-  std::vector<std::pair<int, glm::quat>> saved_;
+  void save(const Pose& pose);
+  std::span<const int> joints_;
+  std::vector<glm::quat> saved_;
+  float error_;
+  int stalled_ = 0;
 };
 
 }  // namespace kinema::skeleton

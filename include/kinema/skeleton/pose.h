@@ -28,6 +28,11 @@ void local_to_model(const Skeleton& skeleton, const Pose& pose, std::span<glm::m
 void local_to_model(const Skeleton& skeleton, const Pose& pose, int from, std::span<glm::mat4> model,
                     const glm::mat4& root = glm::mat4(1.0F)) noexcept;
 
+/// The same for several joints and their descendants (`from` in ascending order; a joint inside an
+/// earlier one's subtree is covered by it): what an IK step that turned several joints needs.
+void local_to_model(const Skeleton& skeleton, const Pose& pose, std::span<const int> from, std::span<glm::mat4> model,
+                    const glm::mat4& root = glm::mat4(1.0F)) noexcept;
+
 /// Inverse kinematics' way back: the local pose whose model matrices are `model` (each joint's
 /// parent's inverse times its own), decomposed without shear.
 void model_to_local(const Skeleton& skeleton, std::span<const glm::mat4> model, Pose& pose,
