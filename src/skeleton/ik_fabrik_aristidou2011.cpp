@@ -19,12 +19,45 @@ glm::vec3 toward(const glm::vec3& from, const glm::vec3& to, float length) noexc
   return l > 0.0F ? from + d * (length / l) : from;
 }
 
+void reach_forward(glm::vec3* p, const float* d, std::size_t n, const glm::vec3& root) noexcept {
+  p[0] = root;
+  for (std::size_t i = 0; i + 1 < n; ++i) p[i + 1] = toward(p[i], p[i + 1], d[i]);
+}
+
 // One iteration of Algorithm 1: backward from the target, forward from the root.
 void reach_once(glm::vec3* p, const float* d, std::size_t n, const glm::vec3& root, const glm::vec3& target) noexcept {
   p[n - 1] = target;
   for (std::size_t i = n - 1; i-- > 0;) p[i] = toward(p[i + 1], p[i], d[i]);
-  p[0] = root;
-  for (std::size_t i = 0; i + 1 < n; ++i) p[i + 1] = toward(p[i], p[i + 1], d[i]);
+  reach_forward(p, d, n, root);
+}
+
+// The backward pass within limits, as the paper's section 4 has it: each joint placed towards the
+// one before it and then moved into the region its child's limit allows, so that the angle at the
+// child stays possible. The region is found with the limit itself (clamp_to_limit) rather than the
+// paper's ellipse of four quadrants: joint i's frame is the current one turned to the new bone; the
+// child's bone direction in that frame, w, is clamped to the limit; and joint i is turned about its
+// child until the clamped direction lies along w. (The forward pass within limits is
+// to_limited_rotations, exact.)
+void reach_back_limited(const Skeleton& skeleton, const IkChain& chain, const Pose& pose, std::span<const glm::mat4> model, glm::vec3* p,
+                        const float* d, std::size_t n, const glm::vec3& target) noexcept {
+  p[n - 1] = target;
+  for (std::size_t i = n - 1; i-- > 0;) {
+    p[i] = toward(p[i + 1], p[i], d[i]);
+    if (i + 2 >= n) continue;  // the effector's limit turns no bone of the chain
+    const JointLimit& limit = chain.limits[i + 1];
+    if (limit.kind == JointLimit::Kind::Free) continue;
+    const auto child = static_cast<std::size_t>(chain.joints[i + 1]);
+    const glm::vec3 bone = pose.translation[child], child_bone = pose.translation[static_cast<std::size_t>(chain.joints[i + 2])];
+    const glm::vec3 w = p[i + 2] - p[i + 1];
+    if (!(glm::dot(bone, bone) > 0.0F && glm::dot(child_bone, child_bone) > 0.0F && glm::dot(w, w) > 0.0F)) continue;
+    const glm::quat now = model_rotation(model, chain.joints[i]);
+    const glm::quat frame = glm::normalize(rotation_between(now * bone, p[i + 1] - p[i]) * now);
+    const glm::quat& local = pose.rotation[child];
+    const glm::quat wanted = glm::normalize(rotation_between(local * child_bone, glm::conjugate(frame) * w) * local);
+    const glm::vec3 allowed = frame * (clamp_to_limit(limit, skeleton.rest_pose().rotation[child], wanted) * child_bone);
+    const glm::vec3 along_bone = rotation_between(allowed, w) * (frame * bone);
+    p[i] = p[i + 1] - glm::normalize(along_bone) * d[i];
+  }
 }
 
 // Positions to rotations, from the root out: each joint turned so that its bone points at its
@@ -142,9 +175,10 @@ IkResult solve_fabrik_aristidou2011(const Skeleton& skeleton, const IkChain& cha
       // the next iteration starts from the positions the limited pose really has.
       // The best pose seen is kept: against limits the iterations need not improve every time.
       BestPose best(chain.joints, pose, error);
-      while (error > settings.tolerance && r.iterations < settings.max_iterations && best.stalled() < 5) {
+      while (error > settings.tolerance && r.iterations < settings.max_iterations && best.stalled() < 10) {
         ++r.iterations;
-        reach_once(p, d, n, root, target);
+        reach_back_limited(skeleton, chain, pose, model, p, d, n, target);
+        reach_forward(p, d, n, root);
         to_limited_rotations(skeleton, chain, p, pose, model);
         error = glm::length(p[n - 1] - target);
         best.offer(pose, error);
