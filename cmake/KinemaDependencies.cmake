@@ -5,7 +5,7 @@
 # Natively the header-only libraries are found in /usr/include. Under Emscripten that folder must not
 # be on the include path (it holds glibc's headers, which break em++), so the wasm build gets a
 # folder of links to just the libraries it needs.
-set(KINEMA_HEADER_LIBRARIES glm nlohmann tl)
+set(KINEMA_HEADER_LIBRARIES glm nlohmann tl fast_float)
 set(KINEMA_HEADER_FILES tiny_gltf.h nanoflann.hpp)
 
 add_library(kinema_third_party INTERFACE)
@@ -30,7 +30,7 @@ if(EMSCRIPTEN)
   endforeach()
   target_include_directories(kinema_third_party SYSTEM INTERFACE ${_links})
 else()
-  foreach(header glm/glm.hpp nlohmann/json.hpp tl/expected.hpp tiny_gltf.h nanoflann.hpp)
+  foreach(header glm/glm.hpp nlohmann/json.hpp tl/expected.hpp tiny_gltf.h nanoflann.hpp fast_float/fast_float.h)
     find_path(_found ${header})
     if(NOT _found)
       message(FATAL_ERROR "${header} not found: run scripts/install-deps.sh")

@@ -10,7 +10,7 @@ cd "$(dirname "$0")/.."
 packages=(
   build-essential cmake ninja-build ccache git
   libglm-dev nlohmann-json3-dev libexpected-dev libcli11-dev
-  googletest libgtest-dev libbenchmark-dev libtinygltf-dev libnanoflann-dev
+  googletest libgtest-dev libbenchmark-dev libtinygltf-dev libnanoflann-dev libfast-float-dev
   clang libclang-rt-14-dev
   emscripten node-acorn
   chromium

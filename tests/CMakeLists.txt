@@ -98,3 +98,8 @@ kinema_add_test_suite(kinema_skeleton_tests
   SOURCES skeleton/ik_test.cpp skeleton/skeleton_test.cpp skeleton/skin_test.cpp
   DEPENDS kinema::skeleton)
 target_compile_definitions(kinema_skeleton_tests PRIVATE KINEMA_SHARED_DATA_DIR="${KINEMA_SHARED_DATA_DIR}" KINEMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+kinema_add_test_suite(kinema_mocap_tests
+  SOURCES mocap/bvh_test.cpp
+  DEPENDS kinema::mocap)
+target_compile_definitions(kinema_mocap_tests PRIVATE KINEMA_SHARED_DATA_DIR="${KINEMA_SHARED_DATA_DIR}")

@@ -10,6 +10,7 @@
 
 #include "kinema/anim/clip_json.h"
 #include "kinema/anim/gltf.h"
+#include "mocap_command.h"
 #include "parse.h"
 
 namespace kinema::cli {
@@ -30,15 +31,16 @@ For a Kinema clip file (.json, docs/animation.md), the output is
   {"clip": name, "times": [...], "targets": [{"node": ..., "property": ..., "type": ..., "values": [[...], ...]}]}
 with one value per time for each track.
 
+For a BVH capture (.bvh), the output is
+  {"file", "frames", "frame_time", "times": [...], "joints": [{"name", "parent", "positions": [[x,y,z] per time],
+   "rotations": [[x,y,z,w] per time]}]}
+with every joint's world position and rotation (End Sites as "<parent>_End" joints), the file's units.
+--root-offset added (three.js's BVHLoader, the default) adds the ROOT OFFSET to the root's position
+channels; --root-offset ignored takes them as absolute (PyMO and others). --frames f1,f2,... samples
+at frames (f x Frame Time) instead of times.
+
 Times come from --at t1,t2,... or from --fps N: 0, 1/N, 2/N, ... up to the last key, and the last key's
 time itself. Bad input prints an error naming the file and the field and exits with status 2.)";
-
-bool has_suffix(const std::string& s, const std::string& suffix) {
-  if (s.size() < suffix.size()) return false;
-  return std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(), [](char a, char b) { return std::tolower(a) == b; });
-}
-
-bool is_gltf(const std::string& path) { return has_suffix(path, ".gltf") || has_suffix(path, ".glb"); }
 
 int error(const std::string& command, const std::string& message) {
   std::cerr << "kinema " << command << ": " << message << "\n";
@@ -139,17 +141,19 @@ int sample_clip(const SampleOptions& o) {
 }  // namespace
 
 CLI::App* add_sample_command(CLI::App& app, SampleOptions& o) {
-  CLI::App* cmd = app.add_subcommand("sample", "Sample a glTF file's animations or a Kinema clip at times; print JSON");
+  CLI::App* cmd = app.add_subcommand("sample", "Sample a glTF file's animations, a Kinema clip or a BVH capture at times; print JSON");
   cmd->footer(kSampleHelp);
-  cmd->add_option("file", o.file, "a .gltf, .glb or Kinema clip .json file")->required();
+  cmd->add_option("file", o.file, "a .gltf, .glb, .bvh or Kinema clip .json file")->required();
   cmd->add_option("--at", o.at, "times in seconds: t1,t2,...");
   cmd->add_option("--fps", o.fps, "sample at this rate from 0 to the end");
   cmd->add_option("--clip", o.clip, "only the animation with this name");
+  cmd->add_option("--root-offset", o.root_offset, "BVH: added (default, three.js) or ignored");
+  cmd->add_option("--frames", o.frames, "BVH: frame numbers f1,f2,... (at f x Frame Time)");
   return cmd;
 }
 
 CLI::App* add_convert_command(CLI::App& app, ConvertOptions& o) {
-  CLI::App* cmd = app.add_subcommand("convert", "Convert between Kinema clip files (.json) and glTF (.gltf, .glb)");
+  CLI::App* cmd = app.add_subcommand("convert", "Convert between Kinema clip files (.json), glTF (.gltf, .glb) and BVH (.bvh)");
   cmd->footer(
       "clip.json -> out.gltf|out.glb writes the clip as a glTF animation (translation, rotation, scale and\n"
       "weights tracks; STEP, LINEAR or CUBICSPLINE where exact, otherwise baked at --bake-fps).\n"
@@ -157,15 +161,27 @@ CLI::App* add_convert_command(CLI::App& app, ConvertOptions& o) {
       "in.gltf|in.glb -> out.gltf|out.glb rewrites the file's nodes, skins (joints, inverse bind matrices),\n"
       "skinned meshes (positions, normals, indices, joints, weights) and animations: skins round-trip;\n"
       "materials, textures and meshes without a skin are not kept.\n"
+      "walk.bvh -> walk.gltf|walk.glb writes the capture's joints as nodes, its motion as an animation and a\n"
+      "skinned stick figure (a tapered bone from each joint to each child) so that any viewer shows it;\n"
+      "--scale S multiplies its lengths (0.056444 takes CMU's units to metres).\n"
+      "walk.bvh -> out.bvh rewrites the capture with --order (rotation channels, default ZYX) at --fps.\n"
+      "in.gltf|in.glb -> out.bvh writes the character's skeleton and one animation (--clip NAME) at --fps\n"
+      "(default 30) with --order; BVH has no scale (dropped, with a warning).\n"
       "Files are written atomically: a failed conversion leaves any earlier output untouched.");
   cmd->add_option("input", o.input, "input file")->required();
   cmd->add_option("output", o.output, "output file")->required();
   cmd->add_option("--clip", o.clip, "the glTF animation to convert");
   cmd->add_option("--bake-fps", o.bake_fps, "rate for baking segments glTF cannot express (default 60)");
+  cmd->add_option("--root-offset", o.root_offset, "BVH input: added (default, three.js) or ignored");
+  cmd->add_option("--order", o.order, "BVH output: rotation channel order (default ZYX)");
+  cmd->add_option("--fps", o.fps, "BVH output: frames a second (default: the input's, or 30)");
+  cmd->add_option("--scale", o.scale, "BVH input: multiply lengths by this (default 1)");
   return cmd;
 }
 
 int run_sample_command(const SampleOptions& o) {
+  if (is_bvh(o.file)) return run_bvh_sample({o.file, o.at, o.fps, o.frames, o.root_offset});
+  if (!o.frames.empty()) return error("sample", "--frames: only for BVH captures (give --at or --fps)");
   if (o.at.empty() && !(o.fps > 0.0)) return error("sample", "give the times with --at t1,t2,... or --fps N");
   return is_gltf(o.file) ? sample_gltf(o) : sample_clip(o);
 }
@@ -173,6 +189,9 @@ int run_sample_command(const SampleOptions& o) {
 int run_convert_command(const ConvertOptions& o) {
   if (!(o.bake_fps > 0.0) || !std::isfinite(o.bake_fps) || o.bake_fps > 10000.0) {
     return error("convert", "--bake-fps: expected a rate from above 0 to 10000");
+  }
+  if (is_bvh(o.input) || is_bvh(o.output)) {
+    return run_bvh_convert({o.input, o.output, o.clip, o.root_offset, o.order, o.fps, o.scale, o.bake_fps});
   }
   if (!is_gltf(o.input) && is_gltf(o.output)) {
     auto raw = anim::read_clip_file(o.input);
@@ -214,7 +233,7 @@ int run_convert_command(const ConvertOptions& o) {
     for (const auto& w : *warnings) std::cerr << "kinema convert: warning: " << w << "\n";
     return 0;
   }
-  return error("convert", "converts a clip .json to .gltf/.glb, a .gltf/.glb to a clip .json or to .gltf/.glb, not " + o.input + " to " +
+  return error("convert", "converts a clip .json to .gltf/.glb, a .gltf/.glb to a clip .json, .gltf/.glb or .bvh, a .bvh to .gltf/.glb or .bvh, not " + o.input + " to " +
                               o.output);
 }
 

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: Kinema contributors
 #pragma once
-// `kinema sample` and `kinema convert`: key-frame animation from glTF files and Kinema clip files.
+// `kinema sample` and `kinema convert`: key-frame animation from glTF files, Kinema clip files and BVH
+// captures (mocap_command.h).
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -13,6 +14,8 @@ struct SampleOptions {
   std::string at;    ///< times, "0,0.5,1"
   double fps = 0.0;  ///< or a rate: 0, 1/fps, ... up to the end, and the end itself
   std::string clip;  ///< only this animation (by name)
+  std::string root_offset = "added";  ///< BVH: "added" (three.js) or "ignored"
+  std::string frames;                 ///< BVH: frame numbers instead of times
 };
 
 struct ConvertOptions {
@@ -20,6 +23,10 @@ struct ConvertOptions {
   std::string output;  ///< .json, .gltf or .glb
   std::string clip;    ///< which animation of a glTF file becomes the clip file
   double bake_fps = 60.0;
+  std::string root_offset = "added";  ///< BVH input
+  std::string order = "ZYX";          ///< BVH output: rotation channel order
+  double fps = 0.0;                   ///< BVH output: frame rate (0: the input's, else 30)
+  double scale = 1.0;                 ///< BVH input: lengths multiplied by this
 };
 
 CLI::App* add_sample_command(CLI::App& app, SampleOptions& options);

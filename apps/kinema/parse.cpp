@@ -2,6 +2,8 @@
 // SPDX-FileCopyrightText: Kinema contributors
 #include "parse.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <charconv>
@@ -131,5 +133,13 @@ double for_output(float x) {
   double y = std::strtod(std::string(buf, end).c_str(), nullptr);
   return y == 0.0 ? 0.0 : y;
 }
+
+bool has_suffix(const std::string& path, const std::string& suffix) {
+  if (path.size() < suffix.size()) return false;
+  return std::equal(suffix.rbegin(), suffix.rend(), path.rbegin(), [](char a, char b) { return std::tolower(static_cast<unsigned char>(a)) == b; });
+}
+
+bool is_gltf(const std::string& path) { return has_suffix(path, ".gltf") || has_suffix(path, ".glb"); }
+bool is_bvh(const std::string& path) { return has_suffix(path, ".bvh"); }
 
 }  // namespace kinema::cli

@@ -31,6 +31,12 @@ Result<TimedPoints> parse_timed_points(const std::string& text);
 /// `max_samples` from a rate.
 Result<std::vector<double>> sample_times(const std::string& at, double fps, double end, std::size_t max_samples);
 
+/// Whether `path` ends with `suffix` (given in lower case), ignoring case: ".GLB" is ".glb".
+bool has_suffix(const std::string& path, const std::string& suffix);
+/// A .gltf or .glb path; a .bvh path.
+bool is_gltf(const std::string& path);
+bool is_bvh(const std::string& path);
+
 /// A number written for people: at most 15 significant digits, so 140.352 prints as 140.352 and
 /// not as 140.35199999999998.
 double for_output(double x);

@@ -79,21 +79,37 @@ Result<Clip> Clip::build(const RawClip& raw) {
     clip.block_contiguous_.push_back(contiguous ? 1 : 0);
   }
   std::size_t base = 0;
+  std::size_t blocked_segments = 0;
+  for (std::size_t i = 0; i < clip.tracks_.size(); ++i) {
+    clip.record_base_.push_back(base);
+    base += clip.tracks_[i].segment_count();
+    if (clip.lane_of_track_[i] != static_cast<std::uint32_t>(-1)) blocked_segments += clip.tracks_[i].segment_count();
+  }
+  // By start time, ties in track and segment order. The records are about 100 bytes and a long
+  // capture has tens of thousands, so the sort moves 16-byte keys and each record is made once, in
+  // its place.
+  struct Key {
+    double start;
+    std::uint32_t track, segment;
+  };
+  std::vector<Key> order;
+  order.reserve(blocked_segments);
   for (std::size_t i = 0; i < clip.tracks_.size(); ++i) {
     const Track& track = clip.tracks_[i];
-    clip.record_base_.push_back(base);
-    base += track.segment_count();
     if (clip.lane_of_track_[i] == static_cast<std::uint32_t>(-1)) continue;
     for (std::size_t s = 0; s < track.segment_count(); ++s) {
       HotSegment h;
       track.make_hot(static_cast<std::uint32_t>(s), h);
-      if (h.start > h.end) continue;
-      h.track = static_cast<std::uint32_t>(i);
-      clip.records_.push_back(h);
+      if (h.start <= h.end) order.push_back({h.start, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(s)});
     }
   }
-  std::stable_sort(clip.records_.begin(), clip.records_.end(),
-                   [](const HotSegment& a, const HotSegment& b) { return a.start < b.start; });
+  std::stable_sort(order.begin(), order.end(), [](const Key& a, const Key& b) { return a.start < b.start; });
+  clip.records_.resize(order.size());
+  for (std::size_t r = 0; r < order.size(); ++r) {
+    HotSegment& h = clip.records_[r];
+    clip.tracks_[order[r].track].make_hot(order[r].segment, h);
+    h.track = order[r].track;
+  }
   clip.record_of_.assign(base, static_cast<std::uint32_t>(-1));
   for (std::size_t r = 0; r < clip.records_.size(); ++r) {
     const HotSegment& h = clip.records_[r];

@@ -28,6 +28,25 @@ Quat quat_from_euler(const Vec3& angles, EulerOrder order) noexcept {
   return axis[name[0] - 'X'] * axis[name[1] - 'X'] * axis[name[2] - 'X'];
 }
 
+Vec3 euler_from_quat(const Quat& q, EulerOrder order) noexcept {
+  const char* name = kOrderNames[static_cast<std::size_t>(order)];
+  const int i = name[0] - 'X', j = name[1] - 'X', k = name[2] - 'X';
+  // Ri Rj Rk: an even permutation of XYZ (XYZ, YZX, ZXY) or an odd one, which flips signs.
+  const double s = (j - i + 3) % 3 == 1 ? 1.0 : -1.0;
+  const Mat3 m = glm::mat3_cast(glm::normalize(q));
+  const auto at = [&](int row, int column) { return m[column][row]; };  // GLM is column-major
+  Vec3 angles(0.0);
+  const double cos_b = std::sqrt(at(i, i) * at(i, i) + at(i, j) * at(i, j));
+  angles[j] = std::atan2(s * at(i, k), cos_b);
+  if (cos_b > 1e-9) {
+    angles[i] = std::atan2(-s * at(j, k), at(k, k));
+    angles[k] = std::atan2(-s * at(i, j), at(i, i));
+  } else {
+    angles[i] = std::atan2(s * at(k, j), at(j, j));
+    angles[k] = 0.0;
+  }
+  return angles;
+}
 
 Quat slerp_shortest(const Quat& q0, const Quat& q1_in, double u) noexcept {
   Quat q1 = q1_in;

@@ -56,6 +56,32 @@ TEST(EulerOrder, ComposesTheAxisRotationsInTheStatedOrder) {
   }
 }
 
+// euler_from_quat undoes quat_from_euler in every order: for random angles (middle within
+// +-pi/2) the same angles come back, and at and near gimbal lock the same rotation does.
+TEST(EulerOrder, EulerFromQuatInvertsQuatFromEuler) {
+  unsigned state = 12345;
+  const auto next = [&] {
+    state = state * 1664525U + 1013904223U;
+    return static_cast<double>(state >> 8) / static_cast<double>(1U << 24);
+  };
+  for (const EulerOrder order : {EulerOrder::XYZ, EulerOrder::YXZ, EulerOrder::ZXY, EulerOrder::ZYX, EulerOrder::YZX, EulerOrder::XZY}) {
+    const char* name = to_string(order);
+    const int middle = name[1] - 'X';
+    for (int k = 0; k < 2000; ++k) {
+      Vec3 a(-3.1 + 6.2 * next(), -3.1 + 6.2 * next(), -3.1 + 6.2 * next());
+      a[middle] = -1.5 + 3.0 * next();
+      if (k % 10 == 0) a[middle] = (k % 20 == 0 ? 1.0 : -1.0) * (1.5707963267948966 - (k % 30 == 0 ? 0.0 : 1e-7 * next()));
+      const Quat q = quat_from_euler(a, order);
+      const Vec3 back = euler_from_quat(q, order);
+      const Quat again = quat_from_euler(back, order);
+      ASSERT_NEAR(std::abs(glm::dot(q, again)), 1.0, 1e-12) << name << " " << a.x << " " << a.y << " " << a.z;
+      if (std::abs(a[middle]) < 1.5) {
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(back[c], a[c], 1e-9) << name;
+      }
+    }
+  }
+}
+
 TEST(Slerp, TakesTheShorterArcAndKeepsUnitLength) {
   const Quat a = glm::angleAxis(0.2, glm::normalize(Vec3(1, 2, 3)));
   const Quat b = glm::angleAxis(2.9, glm::normalize(Vec3(-1, 0, 1)));

@@ -82,12 +82,13 @@ function(reference_times text out)
   set(${out} "${joined}" PARENT_SCOPE)
 endfunction()
 
-# expect_agrees(MODEL REFERENCE OUTPUT TOLERANCE ARGS...): kinema ARGS writes OUTPUT, which
-# compare_samples finds within TOLERANCE of REFERENCE.
+# expect_agrees(MODEL REFERENCE OUTPUT TOLERANCE ARGS... [COMPARE_ARGS ...]): kinema ARGS writes
+# OUTPUT, which compare_samples finds within TOLERANCE of REFERENCE (given COMPARE_ARGS too).
 function(expect_agrees model ref output tolerance)
-  execute_process(COMMAND ${KINEMA} ${ARGN} RESULT_VARIABLE rc OUTPUT_FILE ${output} ERROR_VARIABLE err)
-  execute_process(COMMAND ${COMPARE} ${ref} ${output} ${tolerance} RESULT_VARIABLE same OUTPUT_VARIABLE report ERROR_VARIABLE why)
-  list(GET ARGN 0 command)
+  cmake_parse_arguments(A "" "" "COMPARE_ARGS" ${ARGN})
+  execute_process(COMMAND ${KINEMA} ${A_UNPARSED_ARGUMENTS} RESULT_VARIABLE rc OUTPUT_FILE ${output} ERROR_VARIABLE err)
+  execute_process(COMMAND ${COMPARE} ${ref} ${output} ${tolerance} ${A_COMPARE_ARGS} RESULT_VARIABLE same OUTPUT_VARIABLE report ERROR_VARIABLE why)
+  list(GET A_UNPARSED_ARGUMENTS 0 command)
   if(rc EQUAL 0 AND same EQUAL 0)
     message(STATUS "ok: kinema ${command} ${model} agrees with three.js: ${report}")
   else()
@@ -200,6 +201,58 @@ expect(RC 2 OUT "^$" ERR "--target: item 0: .* is out of range .at most 1e6 in s
 expect(RC 2 OUT "^$" ERR "--orientation: expected a non-zero quaternion" ARGS ik ${SCENES}/ik/chain10.json --target 1,0,0 --orientation 0,0,0,0)
 expect(RC 2 OUT "^$" ERR "--solver: expected ccd, fabrik" ARGS ik ${SCENES}/ik/chain10.json --target 1,0,0 --solver newton)
 expect(RC 2 OUT "^$" ERR "two-bone IK takes exactly 3" ARGS ik ${SCENES}/ik/arm.json --target 1,0,0 --solver two-bone)
+
+# --- motion capture: BVH in kinema sample and kinema convert -----------------------------------
+# kinema sample FILE.bvh at the reference's frames agrees with three.js's BVHLoader within 1e-4 of
+# the figure's height (and rotations within 1e-4), with both root-offset conventions on the PyMO walk.
+if(EXISTS "${SHARED}/bvh/reference.json")
+  file(READ "${SHARED}/bvh/reference.json" bvh_ref)
+  foreach(entry "cmu_01_01.bvh;samples;added" "pymo_AV_8Walk_Meredith_HVHA_Rep1.bvh;samples;added"
+                "pymo_AV_8Walk_Meredith_HVHA_Rep1.bvh;samples_root_position_absolute;ignored")
+    list(GET entry 0 bvh)
+    list(GET entry 1 key)
+    list(GET entry 2 convention)
+    string(JSON count LENGTH "${bvh_ref}" files ${bvh} ${key})
+    math(EXPR last "${count} - 1")
+    set(frames "")
+    foreach(i RANGE ${last})
+      string(JSON frame MEMBER "${bvh_ref}" files ${bvh} ${key} ${i})
+      string(REPLACE "frame_" "" f "${frame}")
+      list(APPEND frames "${f}")
+    endforeach()
+    list(JOIN frames "," frames)
+    expect_agrees("${bvh} (root offset ${convention})" ${SHARED}/bvh/reference.json ${TMP}/${bvh}_${convention}.json 1e-4
+                  sample ${SHARED}/bvh/${bvh} --frames ${frames} --root-offset ${convention} COMPARE_ARGS ${bvh} ${key})
+  endforeach()
+  # A capture to glTF (joints as nodes, a stick figure skinned to them, the motion) and back.
+  expect(RC 0 ARGS convert ${SHARED}/bvh/cmu_01_01.bvh ${TMP}/walk.glb --scale 0.056444)
+  expect(RC 0 OUT "\"name\":\"Hips\"" ARGS sample ${TMP}/walk.glb --at 1)
+  expect(RC 0 OUT "\"meshes\":..\"name\":\"stick figure\"" ARGS pose ${TMP}/walk.glb --at 0,1 --every 50)
+  expect(RC 0 ARGS convert ${TMP}/walk.glb ${TMP}/walk.bvh --fps 30 --order XYZ)
+  expect(RC 0 OUT "\"frames\":688," ARGS sample ${TMP}/walk.bvh --frames 0)
+  expect(RC 0 ARGS convert ${SHARED}/bvh/cmu_01_01.bvh ${TMP}/cmu-yxz.bvh --order YXZ)
+  file(READ ${TMP}/cmu-yxz.bvh head LIMIT 200)
+  if(NOT head MATCHES "CHANNELS 6 Xposition Yposition Zposition Yrotation Xrotation Zrotation")
+    message(SEND_ERROR "FAILED: kinema convert --order YXZ wrote ${head}")
+  endif()
+  expect(RC 0 ARGS convert ${SHARED}/gltf/CesiumMan/CesiumMan.gltf ${TMP}/CesiumMan.bvh)
+  expect(RC 0 OUT "\"frames\":" ARGS sample ${TMP}/CesiumMan.bvh --fps 10)
+endif()
+# Bad input: the error names the file, line and column; status 2; nothing on stdout or on disk.
+file(WRITE ${TMP}/short.bvh "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Xposition Yposition Zposition\n}\nMOTION\nFrames: 2\nFrame Time: 0.1\n1 2 3\n4 5\n")
+expect(RC 2 ERR "short.bvh:11:4: frame 1 has 2 numbers; its channels need 3" ARGS sample ${TMP}/short.bvh --frames 0)
+expect(RC 2 ERR "short.bvh:11:4: frame 1 has 2 numbers" ARGS convert ${TMP}/short.bvh ${TMP}/short.glb)
+file(WRITE ${TMP}/nobrace.bvh "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 1 Wrotation\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n1\n")
+expect(RC 2 ERR "nobrace.bvh:5:14: CHANNELS: \"Wrotation\" is not a channel" ARGS sample ${TMP}/nobrace.bvh --frames 0)
+file(WRITE ${TMP}/ok.bvh "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Xposition Yposition Zposition\n}\nMOTION\nFrames: 2\nFrame Time: 0.1\n1 2 3\n4 5 6\n")
+expect(RC 0 OUT "\"positions\":\\[\\[1.0,2.0,3.0\\],\\[2.5,3.5,4.5\\]\\]" ARGS sample ${TMP}/ok.bvh --at 0,0.05)
+expect(RC 2 ERR "--frames: item 0: expected a frame from 0 to 1" ARGS sample ${TMP}/ok.bvh --frames 2)
+expect(RC 2 ERR "--root-offset: expected added" ARGS sample ${TMP}/ok.bvh --frames 0 --root-offset absolute)
+expect(RC 2 ERR "--order: expected XYZ" ARGS convert ${TMP}/ok.bvh ${TMP}/ok2.bvh --order XYX)
+expect(RC 2 ERR "no-such.bvh" ARGS sample no-such.bvh --frames 0)
+if(EXISTS ${TMP}/short.glb OR EXISTS ${TMP}/ok2.bvh)
+  message(SEND_ERROR "FAILED: kinema convert wrote a file for bad input")
+endif()
 
 # --- particles: kinema run ---------------------------------------------------------------------
 # The lecture's explicit Euler example as a scene: (0.1, 0.2), (0.2, -0.6), (0.3, -2.4).

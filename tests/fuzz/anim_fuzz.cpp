@@ -18,6 +18,7 @@
 #include "kinema/skeleton/ik_solvers.h"
 #include "kinema/skeleton/ik_sdls_buss2005.h"
 #include "kinema/skeleton/pose.h"
+#include "kinema/mocap/bvh.h"
 
 namespace {
 
@@ -92,13 +93,37 @@ void solve_tree(const kinema::skeleton::IkChainFile& file) {
   }
 }
 
+// A BVH capture read, played, written in another rotation order and read again.
+void play_bvh(std::string_view text) {
+  using namespace kinema::mocap;
+  auto bvh = parse_bvh(text, "fuzz.bvh");
+  if (!bvh) return;
+  for (const RootOffset convention : {RootOffset::AddedToChannels, RootOffset::Ignored}) {
+    BvhImportOptions options;
+    options.root_offset = convention;
+    auto capture = to_motion_capture(*bvh, options);
+    if (!capture) continue;
+    kinema::skeleton::Pose pose;
+    frame_pose(*bvh, bvh->frame_count - 1, options, capture->skeleton, pose);
+    BvhWriteOptions w;
+    w.order = kinema::anim::EulerOrder::YXZ;
+    w.frame_time = capture->clip.duration() / 8.0 + 1e-3;
+    auto written = write_bvh(capture->skeleton, capture->clip, w);
+    if (!written) continue;
+    auto again = parse_bvh(written->text, "again.bvh");
+    if (!again) __builtin_trap();  // what the writer writes, the reader reads
+  }
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
-  const std::uint8_t kind = data[0] % 4;
+  const std::uint8_t kind = data[0] % 5;
   std::span<const std::uint8_t> file(data + 1, size - 1);
-  if (kind == 0) {
+  if (kind == 4) {
+    play_bvh(std::string_view(reinterpret_cast<const char*>(file.data()), file.size()));
+  } else if (kind == 0) {
     auto clip = kinema::anim::clip_from_json_text(std::string_view(reinterpret_cast<const char*>(file.data()), file.size()));
     if (clip) {
       play(*clip);

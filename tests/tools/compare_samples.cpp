@@ -6,9 +6,14 @@
 // output instead: the same joints (three.js's sanitised names) and vertices, every position within
 // TOLERANCE times the model's size (the diagonal of the reference's box). Prints the worst
 // difference; exits 1 on any mismatch.
+// compare_samples BVH_REFERENCE OUTPUT TOLERANCE FILE SAMPLES: checks `kinema sample FILE.bvh --at
+// t0,t1,...` output against ../shared/data/bvh/reference.json's files[FILE][SAMPLES] (its frames in
+// the order of the times): every listed joint's world position within TOLERANCE times the figure's
+// height (the y extent of the output's joints at the first time), its rotation within TOLERANCE.
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -71,11 +76,45 @@ int compare_skinning(const nlohmann::json& ref, const nlohmann::json& out, doubl
   return failures == 0 ? 0 : 1;
 }
 
+int compare_bvh(const nlohmann::json& ref, const nlohmann::json& out, double tol, const std::string& file, const std::string& samples_key) {
+  const auto& samples = ref["files"][file][samples_key];
+  check(samples.is_object() && !samples.empty(), "no samples " + samples_key + " for " + file);
+  std::map<std::string, std::size_t> index;
+  for (std::size_t j = 0; j < out["joints"].size(); ++j) index[out["joints"][j]["name"].get<std::string>()] = j;
+  double lo = 1e300, hi = -1e300;
+  for (const auto& joint : out["joints"]) {
+    lo = std::min(lo, joint["positions"][0][1].get<double>());
+    hi = std::max(hi, joint["positions"][0][1].get<double>());
+  }
+  const double height = hi - lo;
+  std::size_t k = 0;
+  for (const auto& [frame, sample] : samples.items()) {
+    check(k < out["times"].size(), "fewer times than the reference's frames");
+    if (k >= out["times"].size()) break;
+    for (const auto& [key, expected] : sample["joints"].items()) {
+      // "ENDSITE(first under LeftHand, parent LFingers)" is Kinema's "LFingers_End".
+      std::string name = key;
+      const auto parent = key.find("parent ");
+      if (key.rfind("ENDSITE", 0) == 0 && parent != std::string::npos) name = key.substr(parent + 7, key.size() - parent - 8) + "_End";
+      check(index.count(name) == 1, "no joint " + name);
+      if (index.count(name) != 1) continue;
+      const auto& joint = out["joints"][index[name]];
+      compare(expected["world_position"], joint["positions"][k], tol * height, file + " " + frame + " " + name + ".position", false);
+      if (expected.contains("world_quaternion_xyzw")) {
+        compare(expected["world_quaternion_xyzw"], joint["rotations"][k], tol, file + " " + frame + " " + name + ".rotation", true);
+      }
+    }
+    ++k;
+  }
+  std::cout << "worst difference " << worst << " (figure height " << height << "), " << failures << " mismatches\n";
+  return failures == 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 4) {
-    std::cerr << "usage: compare_samples REFERENCE OUTPUT TOLERANCE\n";
+  if (argc != 4 && argc != 6) {
+    std::cerr << "usage: compare_samples REFERENCE OUTPUT TOLERANCE [BVH_FILE SAMPLES_KEY]\n";
     return 2;
   }
   std::ifstream ra(argv[1]), rb(argv[2]);
@@ -86,6 +125,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   const double tol = std::stod(argv[3]);
+  if (argc == 6) return compare_bvh(ref, out, tol, argv[4], argv[5]);
   if (ref.contains("meshes")) return compare_skinning(ref, out, tol);
   compare(ref["times"], out["times"], 1e-12, "times", false);
   check(ref["nodes"].size() == out["nodes"].size(), "node count");

@@ -14,6 +14,7 @@
 #include "curve_fixtures.h"
 #include "kinema/particles/integrate.h"
 #include "kinema/particles/scene_json.h"
+#include "kinema/mocap/bvh.h"
 #include "kinema/skeleton/ik_two_bone.h"
 #include "particles_fixtures.h"
 #include "skeleton_fixtures.h"
@@ -217,7 +218,24 @@ double skeleton_two_bone(int solves) {
   return s;
 }
 
+// BVH text parsed `reps` times (with the skeleton and clip built too when `import` is set): the
+// frames read, as a checksum. The text comes from JavaScript (web/bench/mocap.bench.mjs).
+double bvh_parse(const std::string& text, int reps, bool import) {
+  double frames = 0.0;
+  for (int i = 0; i < reps; ++i) {
+    auto bvh = mocap::parse_bvh(text, "bench.bvh");
+    if (!bvh) return -1.0;
+    if (import) {
+      auto m = mocap::to_motion_capture(*bvh);
+      if (!m) return -1.0;
+    }
+    frames += static_cast<double>(bvh->frame_count);
+  }
+  return frames;
+}
+
 EMSCRIPTEN_BINDINGS(kinema_bench) {
+  emscripten::function("benchBvhParse", &bvh_parse);
   emscripten::function("benchSkeletonLocalToModel", &skeleton_local_to_model);
   emscripten::function("benchSkeletonSkin", &skeleton_skin);
   emscripten::function("benchSkeletonSkinVertices", &skeleton_skin_vertices);

@@ -22,6 +22,12 @@ std::optional<EulerOrder> euler_order_from_string(std::string_view name) noexcep
 /// Quaternion.setFromEuler(new Euler(x, y, z, order)).
 Quat quat_from_euler(const Vec3& angles, EulerOrder order) noexcept;
 
+/// The Euler angles (radians, x y z) of a unit quaternion in `order`, the inverse of
+/// quat_from_euler: quat_from_euler(euler_from_quat(q, order), order) is q or -q. The middle
+/// rotation's angle lies in [-pi/2, pi/2], the others in [-pi, pi]; at gimbal lock (the middle angle
+/// at +-pi/2, where only the sum or difference of the others is defined) the last angle is 0.
+Vec3 euler_from_quat(const Quat& q, EulerOrder order) noexcept;
+
 /// Spherical linear interpolation along the shorter arc (q1 is negated when q0 . q1 < 0); falls back to
 /// the normalised linear blend when the two are within 1e-6 rad.
 Quat slerp_shortest(const Quat& q0, const Quat& q1, double u) noexcept;

@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: Kinema contributors
+#pragma once
+// BVH motion capture on the command line: `kinema sample FILE.bvh` and the BVH cases of
+// `kinema convert` (.bvh to .gltf/.glb or .bvh, and .gltf/.glb to .bvh).
+#include <string>
+
+namespace kinema::cli {
+
+struct BvhSampleOptions {
+  std::string file;
+  std::string at;
+  double fps = 0.0;
+  std::string frames;                 ///< or frame numbers, "0,10,2751": their times f x Frame Time
+  std::string root_offset = "added";  ///< "added" (three.js) or "ignored"
+};
+
+struct BvhConvertOptions {
+  std::string input;
+  std::string output;
+  std::string clip;                   ///< glTF input: which animation
+  std::string root_offset = "added";  ///< BVH input
+  std::string order = "ZYX";          ///< BVH output: rotation channel order
+  double fps = 0.0;                   ///< BVH output: frames a second (0: the input's, else 30)
+  double scale = 1.0;                 ///< BVH input: multiplies lengths (CMU's units to metres: 0.056444)
+  double bake_fps = 60.0;             ///< glTF output
+};
+
+/// Prints {"file", "frames", "frame_time", "times", "joints": [{"name", "parent", "positions",
+/// "rotations"}]} (world space) and returns 0, or an error on stderr and 2.
+int run_bvh_sample(const BvhSampleOptions& options);
+/// Converts; returns 0, or 2 with an error on stderr (nothing written).
+int run_bvh_convert(const BvhConvertOptions& options);
+
+}  // namespace kinema::cli
