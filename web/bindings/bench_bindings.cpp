@@ -218,12 +218,19 @@ double skeleton_two_bone(int solves) {
   return s;
 }
 
-// BVH text parsed `reps` times (with the skeleton and clip built too when `import` is set): the
-// frames read, as a checksum. The text comes from JavaScript (web/bench/mocap.bench.mjs).
-double bvh_parse(const std::string& text, int reps, bool import) {
+// BVH text, handed over once (embind's string conversion of a 2 MB text takes 7 ms, which a page
+// avoids by copying the file's bytes into the module's memory), then parsed `reps` times, with the
+// skeleton and clip built too when `import` is set: the frames read, as a checksum.
+std::string& bvh_text() {
+  static std::string text;
+  return text;
+}
+void bvh_set_text(const std::string& text) { bvh_text() = text; }
+
+double bvh_parse(int reps, bool import) {
   double frames = 0.0;
   for (int i = 0; i < reps; ++i) {
-    auto bvh = mocap::parse_bvh(text, "bench.bvh");
+    auto bvh = mocap::parse_bvh(bvh_text(), "bench.bvh");
     if (!bvh) return -1.0;
     if (import) {
       auto m = mocap::to_motion_capture(*bvh);
@@ -235,6 +242,7 @@ double bvh_parse(const std::string& text, int reps, bool import) {
 }
 
 EMSCRIPTEN_BINDINGS(kinema_bench) {
+  emscripten::function("benchBvhSetText", &bvh_set_text);
   emscripten::function("benchBvhParse", &bvh_parse);
   emscripten::function("benchSkeletonLocalToModel", &skeleton_local_to_model);
   emscripten::function("benchSkeletonSkin", &skeleton_skin);
