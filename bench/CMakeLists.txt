@@ -16,7 +16,7 @@ target_link_libraries(kinema_skeleton_bench PRIVATE kinema::skeleton benchmark::
 add_executable(kinema_mocap_bench mocap_bench.cpp)
 target_link_libraries(kinema_mocap_bench PRIVATE kinema::mocap benchmark::benchmark)
 set(KINEMA_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "The shared test data (glTF, BVH)")
-target_compile_definitions(kinema_mocap_bench PRIVATE KINEMA_SHARED_DATA_DIR="${KINEMA_SHARED_DATA_DIR}")
+target_compile_definitions(kinema_mocap_bench PRIVATE KINEMA_SHARED_DATA_DIR="${KINEMA_SHARED_DATA_DIR}" KINEMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(kinema_particles_bench particles_bench.cpp)
 target_link_libraries(kinema_particles_bench PRIVATE kinema::particles benchmark::benchmark)
 target_compile_definitions(kinema_particles_bench PRIVATE KINEMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

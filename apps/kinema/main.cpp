@@ -8,6 +8,7 @@
 #include "anim_command.h"
 #include "curve_command.h"
 #include "mesh_command.h"
+#include "mocap_command.h"
 #include "run_command.h"
 #include "skeleton_command.h"
 
@@ -31,6 +32,8 @@ int main(int argc, char** argv) {
   CLI::App* pose = kinema::cli::add_pose_command(app, pose_options);
   kinema::cli::IkOptions ik_options;
   CLI::App* ik = kinema::cli::add_ik_command(app, ik_options);
+  kinema::cli::RetargetOptions retarget_options;
+  CLI::App* retarget = kinema::cli::add_retarget_command(app, retarget_options);
 
   try {
     app.parse(argc, argv);
@@ -54,5 +57,6 @@ int main(int argc, char** argv) {
   if (mesh->parsed()) return kinema::cli::run_mesh_command(mesh_options);
   if (pose->parsed()) return kinema::cli::run_pose_command(pose_options);
   if (ik->parsed()) return kinema::cli::run_ik_command(ik_options);
+  if (retarget->parsed()) return kinema::cli::run_retarget_command(retarget_options);
   return 2;
 }

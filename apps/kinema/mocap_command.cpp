@@ -10,7 +10,9 @@
 
 #include "kinema/anim/gltf.h"
 #include "kinema/core/file.h"
+#include "kinema/mocap/bone_map.h"
 #include "kinema/mocap/bvh.h"
+#include "kinema/mocap/retarget.h"
 #include "kinema/mocap/stick_figure.h"
 #include "kinema/skeleton/clip_binding.h"
 #include "kinema/skeleton/gltf_character.h"
@@ -176,6 +178,90 @@ int run_bvh_convert(const BvhConvertOptions& o) {
   for (const auto& warning : text->warnings) std::cerr << "kinema convert: warning: " << warning << "\n";
   auto ok = write_file_atomically(o.output, text->text);
   if (!ok) return bvh_error("convert", ok.error().message);
+  return 0;
+}
+
+namespace {
+
+constexpr const char* kRetargetHelp = R"(Retargets a BVH capture onto a glTF character and writes the character (nodes, skins, skinned
+meshes) with the retargeted motion as its animation, sampled at --fps (default 30).
+
+Bones are matched through VRM's humanoid bone names (hips, spine, chest, upperChest, neck, head,
+left/right Shoulder, UpperArm, LowerArm, Hand, UpperLeg, LowerLeg, Foot, Toes). The character's map
+is --map FILE (a kinema-bone-map JSON file, docs/mocap.md) or guessed from its joints' names and
+hierarchy; --save-map FILE writes the map used, to check and edit. The capture's map is --source-map
+cmu|mixamo|vrm|FILE or guessed. Each mapped bone turns as the capture's does from its rest pose, after
+a correction from the capture's rest direction to the character's (a T-pose capture drives an A-pose
+character); the hips travel the capture's path scaled by the ratio of the hip heights (--in-place
+keeps them over their rest spot); hands and feet are then placed by two-bone IK where the capture's
+are about the shoulders and hips in limb lengths (--no-limb-ik leaves them to the rotations).
+--scale multiplies the capture's lengths first. Bad input (a malformed capture, a map naming a joint
+the skeleton lacks, a character without a skin) prints an error naming the file and entry, exits with
+status 2 and writes nothing.)";
+
+Result<mocap::BoneMap> map_for(const std::string& given, const skeleton::Skeleton& s, bool allow_preset) {
+  if (given.empty()) return mocap::guess_bone_map(s);
+  if (allow_preset) {
+    if (const auto preset = mocap::bone_map_preset_from_string(given)) return mocap::preset_bone_map(s, *preset);
+  }
+  return mocap::read_bone_map_file(given, s);
+}
+
+}  // namespace
+
+CLI::App* add_retarget_command(CLI::App& app, RetargetOptions& o) {
+  CLI::App* cmd = app.add_subcommand("retarget", "Retarget a BVH capture onto a glTF character and write the animated character");
+  cmd->footer(kRetargetHelp);
+  cmd->add_option("capture", o.capture, "a .bvh capture")->required();
+  cmd->add_option("character", o.character, "a .gltf or .glb character with a skin")->required();
+  cmd->add_option("output", o.output, "the .gltf or .glb to write")->required();
+  cmd->add_option("--map", o.map, "the character's bone map (kinema-bone-map JSON); default: guessed");
+  cmd->add_option("--source-map", o.source_map, "the capture's: cmu, mixamo, vrm or a file; default: guessed");
+  cmd->add_option("--save-map", o.save_map, "write the character's bone map here");
+  cmd->add_option("--fps", o.fps, "frames a second of the written animation (default 30)");
+  cmd->add_option("--scale", o.scale, "multiply the capture's lengths by this first (default 1)");
+  cmd->add_option("--root-offset", o.root_offset, "the capture's ROOT OFFSET: added (default, three.js) or ignored");
+  cmd->add_flag("--in-place", o.in_place, "keep the hips over their rest spot");
+  cmd->add_flag("--no-limb-ik", o.no_limb_ik, "leave hands and feet to the rotations");
+  return cmd;
+}
+
+int run_retarget_command(const RetargetOptions& o) {
+  constexpr const char* kCommand = "retarget";
+  if (!is_bvh(o.capture)) return bvh_error(kCommand, o.capture + ": expected a .bvh capture");
+  if (!is_gltf(o.character)) return bvh_error(kCommand, o.character + ": expected a .gltf or .glb character");
+  if (!is_gltf(o.output)) return bvh_error(kCommand, o.output + ": expected a .gltf or .glb file name to write");
+  if (!(o.fps > 0.0) || !std::isfinite(o.fps) || o.fps > 1000.0) return bvh_error(kCommand, "--fps: expected a rate from above 0 to 1000");
+  auto loaded = load(o.capture, o.root_offset, o.scale);
+  if (!loaded) return bvh_error(kCommand, loaded.error().message);
+  auto capture = mocap::to_motion_capture(loaded->bvh, loaded->options);
+  if (!capture) return bvh_error(kCommand, o.capture + ": " + capture.error().message);
+  auto file = anim::read_gltf(o.character);
+  if (!file) return bvh_error(kCommand, file.error().message);
+  auto character = skeleton::character_from_gltf(*file, o.character);
+  if (!character) return bvh_error(kCommand, character.error().message);
+  if (character->skins.empty()) return bvh_error(kCommand, o.character + ": the file has no skin to retarget onto");
+  auto source_map = map_for(o.source_map, capture->skeleton, true);
+  if (!source_map) return bvh_error(kCommand, source_map.error().message);
+  auto target_map = map_for(o.map, character->skeleton, false);
+  if (!target_map) return bvh_error(kCommand, target_map.error().message);
+  mocap::RetargetOptions options;
+  options.root_motion = !o.in_place;
+  options.limb_ik = !o.no_limb_ik;
+  auto retargeter = mocap::Retargeter::build(capture->skeleton, *source_map, character->skeleton, *target_map, options);
+  if (!retargeter) return bvh_error(kCommand, retargeter.error().message + (o.map.empty() ? " (the character's map was guessed: give one with --map)" : ""));
+  auto clip = retargeter->retarget_clip(capture->clip, 1.0 / o.fps);
+  if (!clip) return bvh_error(kCommand, clip.error().message);
+  clip->name = "retargeted";
+  if (!o.save_map.empty()) {
+    auto ok = write_file_atomically(o.save_map, mocap::bone_map_to_json_text(*target_map, character->skeleton));
+    if (!ok) return bvh_error(kCommand, ok.error().message);
+  }
+  file->clips.assign(1, std::move(*clip));
+  auto warnings = anim::write_gltf(o.output, *file, {60.0, false});
+  if (!warnings) return bvh_error(kCommand, warnings.error().message);
+  for (const auto& w : *warnings) std::cerr << "kinema retarget: warning: " << w << "\n";
+  std::cerr << "kinema retarget: " << retargeter->bones().size() << " bones mapped, hips scaled by " << retargeter->scale() << "\n";
   return 0;
 }
 

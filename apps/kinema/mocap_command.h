@@ -2,8 +2,10 @@
 // SPDX-FileCopyrightText: Kinema contributors
 #pragma once
 // BVH motion capture on the command line: `kinema sample FILE.bvh` and the BVH cases of
-// `kinema convert` (.bvh to .gltf/.glb or .bvh, and .gltf/.glb to .bvh).
+// `kinema convert` (.bvh to .gltf/.glb or .bvh, and .gltf/.glb to .bvh), and `kinema retarget`.
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 namespace kinema::cli {
 
@@ -25,6 +27,25 @@ struct BvhConvertOptions {
   double scale = 1.0;                 ///< BVH input: multiplies lengths (CMU's units to metres: 0.056444)
   double bake_fps = 60.0;             ///< glTF output
 };
+
+struct RetargetOptions {
+  std::string capture;     ///< .bvh
+  std::string character;   ///< .gltf or .glb with a skin
+  std::string output;      ///< .gltf or .glb
+  std::string map;         ///< the character's bone map (kinema-bone-map JSON); empty: guessed
+  std::string source_map;  ///< the capture's: cmu, mixamo, vrm or a file; empty: guessed
+  std::string save_map;    ///< write the character's map here (to edit)
+  double fps = 30.0;
+  double scale = 1.0;      ///< capture lengths multiplied first
+  std::string root_offset = "added";
+  bool in_place = false;
+  bool no_limb_ik = false;
+};
+
+CLI::App* add_retarget_command(CLI::App& app, RetargetOptions& options);
+/// Writes the character with the capture retargeted onto it as its animation; 0, or 2 with an error
+/// on stderr and nothing written.
+int run_retarget_command(const RetargetOptions& options);
 
 /// Prints {"file", "frames", "frame_time", "times", "joints": [{"name", "parent", "positions",
 /// "rotations"}]} (world space) and returns 0, or an error on stderr and 2.

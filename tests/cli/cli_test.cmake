@@ -238,6 +238,28 @@ if(EXISTS "${SHARED}/bvh/reference.json")
   expect(RC 0 ARGS convert ${SHARED}/gltf/CesiumMan/CesiumMan.gltf ${TMP}/CesiumMan.bvh)
   expect(RC 0 OUT "\"frames\":" ARGS sample ${TMP}/CesiumMan.bvh --fps 10)
 endif()
+# kinema retarget: CMU 01_01 onto RiggedFigure (its shipped bone map) and onto CesiumMan (a guessed map).
+if(EXISTS "${SHARED}/bvh/cmu_01_01.bvh")
+  expect(RC 0 ERR "19 bones mapped" ARGS retarget ${SHARED}/bvh/cmu_01_01.bvh ${SHARED}/gltf/RiggedFigure/RiggedFigure.gltf ${TMP}/figure-walk.glb
+         --map ${SCENES}/mocap/riggedfigure.bone-map.json)
+  expect(RC 0 OUT "\"animation\":\"retargeted\"" ARGS pose ${TMP}/figure-walk.glb --at 0,10 --every 100)
+  expect(RC 0 ERR "19 bones mapped" ARGS retarget ${SHARED}/bvh/cmu_01_01.bvh ${SHARED}/gltf/CesiumMan/CesiumMan.gltf ${TMP}/cesium-walk.glb
+         --save-map ${TMP}/cesium.bone-map.json --fps 24)
+  file(READ ${TMP}/cesium.bone-map.json cesium_map)
+  if(NOT cesium_map MATCHES "\"leftFoot\": \"leg_joint_L_3\"")
+    message(SEND_ERROR "FAILED: kinema retarget --save-map wrote ${cesium_map}")
+  endif()
+  file(WRITE ${TMP}/bad.bone-map.json "{\"format\": \"kinema-bone-map\", \"version\": 1, \"bones\": {\"hips\": \"torso_joint_1\", \"leftFoot\": \"foot_L\"}}")
+  expect(RC 2 ERR "bad.bone-map.json: bones: leftFoot: no joint \"foot_L\" in the skeleton"
+         ARGS retarget ${SHARED}/bvh/cmu_01_01.bvh ${SHARED}/gltf/RiggedFigure/RiggedFigure.gltf ${TMP}/badmap.glb --map ${TMP}/bad.bone-map.json)
+  expect(RC 2 ERR "AnimatedCube.gltf: the file has no skin"
+         ARGS retarget ${SHARED}/bvh/cmu_01_01.bvh ${SHARED}/gltf/AnimatedCube/AnimatedCube.gltf ${TMP}/badmap.glb)
+  expect(RC 2 ERR "--fps: expected a rate" ARGS retarget ${SHARED}/bvh/cmu_01_01.bvh ${SHARED}/gltf/RiggedFigure/RiggedFigure.gltf ${TMP}/badmap.glb --fps 0)
+  expect(RC 2 ERR "--source-map: |no-such.json" ARGS retarget ${SHARED}/bvh/cmu_01_01.bvh ${SHARED}/gltf/RiggedFigure/RiggedFigure.gltf ${TMP}/badmap.glb --source-map no-such.json)
+  if(EXISTS ${TMP}/badmap.glb)
+    message(SEND_ERROR "FAILED: kinema retarget wrote a file for bad input")
+  endif()
+endif()
 # Bad input: the error names the file, line and column; status 2; nothing on stdout or on disk.
 file(WRITE ${TMP}/short.bvh "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Xposition Yposition Zposition\n}\nMOTION\nFrames: 2\nFrame Time: 0.1\n1 2 3\n4 5\n")
 expect(RC 2 ERR "short.bvh:11:4: frame 1 has 2 numbers; its channels need 3" ARGS sample ${TMP}/short.bvh --frames 0)
