@@ -12,6 +12,7 @@
 #include "kinema/core/file.h"
 #include "kinema/mocap/bone_map.h"
 #include "kinema/mocap/bvh.h"
+#include "kinema/mocap/cleanup.h"
 #include "kinema/mocap/retarget.h"
 #include "kinema/mocap/stick_figure.h"
 #include "kinema/skeleton/clip_binding.h"
@@ -195,7 +196,10 @@ a correction from the capture's rest direction to the character's (a T-pose capt
 character); the hips travel the capture's path scaled by the ratio of the hip heights (--in-place
 keeps them over their rest spot); hands and feet are then placed by two-bone IK where the capture's
 are about the shoulders and hips in limb lengths (--no-limb-ik leaves them to the rotations).
---scale multiplies the capture's lengths first. Bad input (a malformed capture, a map naming a joint
+--scale multiplies the capture's lengths first. Clean-up on the retargeted motion: --filter HZ
+low-passes every joint without lag (rotations on their logarithms), --fix-feet finds the feet's
+contacts with the ground and holds each planted foot still by two-bone IK (the skate before and after
+is printed on stderr). Bad input (a malformed capture, a map naming a joint
 the skeleton lacks, a character without a skin) prints an error naming the file and entry, exits with
 status 2 and writes nothing.)";
 
@@ -223,6 +227,8 @@ CLI::App* add_retarget_command(CLI::App& app, RetargetOptions& o) {
   cmd->add_option("--root-offset", o.root_offset, "the capture's ROOT OFFSET: added (default, three.js) or ignored");
   cmd->add_flag("--in-place", o.in_place, "keep the hips over their rest spot");
   cmd->add_flag("--no-limb-ik", o.no_limb_ik, "leave hands and feet to the rotations");
+  cmd->add_option("--filter", o.filter, "low-pass the retargeted motion at this cutoff (Hz)");
+  cmd->add_flag("--fix-feet", o.fix_feet, "hold planted feet still (foot-skate removal)");
   return cmd;
 }
 
@@ -250,8 +256,27 @@ int run_retarget_command(const RetargetOptions& o) {
   options.limb_ik = !o.no_limb_ik;
   auto retargeter = mocap::Retargeter::build(capture->skeleton, *source_map, character->skeleton, *target_map, options);
   if (!retargeter) return bvh_error(kCommand, retargeter.error().message + (o.map.empty() ? " (the character's map was guessed: give one with --map)" : ""));
+  if (o.filter < 0.0 || !std::isfinite(o.filter)) return bvh_error(kCommand, "--filter: expected a cutoff in Hz above 0");
   auto clip = retargeter->retarget_clip(capture->clip, 1.0 / o.fps);
   if (!clip) return bvh_error(kCommand, clip.error().message);
+  if (o.filter > 0.0 || o.fix_feet) {
+    auto built = anim::Clip::build(*clip);
+    if (!built) return bvh_error(kCommand, built.error().message);
+    auto poses = mocap::sample_poses(character->skeleton, *built, 1.0 / o.fps);
+    if (!poses) return bvh_error(kCommand, poses.error().message);
+    if (o.filter > 0.0) {
+      if (auto ok = mocap::filter_poses(character->skeleton, *poses, o.filter); !ok) return bvh_error(kCommand, "--filter: " + ok.error().message);
+    }
+    if (o.fix_feet) {
+      auto contacts = mocap::find_foot_contacts(character->skeleton, *target_map, *poses);
+      if (!contacts) return bvh_error(kCommand, "--fix-feet: " + contacts.error().message);
+      const float before = mocap::foot_skate(character->skeleton, *target_map, *poses, *contacts);
+      if (auto ok = mocap::remove_foot_skate(character->skeleton, *target_map, *poses, *contacts); !ok) return bvh_error(kCommand, ok.error().message);
+      std::cerr << "kinema retarget: foot skate " << before << " before, " << mocap::foot_skate(character->skeleton, *target_map, *poses, *contacts)
+                << " after (the character's units)\n";
+    }
+    clip = mocap::to_raw_clip(character->skeleton, *poses);
+  }
   clip->name = "retargeted";
   if (!o.save_map.empty()) {
     auto ok = write_file_atomically(o.save_map, mocap::bone_map_to_json_text(*target_map, character->skeleton));

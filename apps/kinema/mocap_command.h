@@ -40,6 +40,8 @@ struct RetargetOptions {
   std::string root_offset = "added";
   bool in_place = false;
   bool no_limb_ik = false;
+  double filter = 0.0;     ///< low-pass cutoff in Hz (0: none)
+  bool fix_feet = false;   ///< hold planted feet still
 };
 
 CLI::App* add_retarget_command(CLI::App& app, RetargetOptions& options);

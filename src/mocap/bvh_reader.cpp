@@ -27,7 +27,7 @@ bool same_word(std::string_view a, std::string_view b) noexcept {
   return true;
 }
 
-std::string quoted(std::string_view s) {
+std::string in_quotes(std::string_view s) {
   std::string q = "\"";
   q.append(s.substr(0, 40));
   if (s.size() > 40) q += "...";
@@ -110,8 +110,8 @@ Result<double> number(Lexer& lex, const char* what) {
   const Token t = lex.next();
   if (t.text.empty()) return lex.error(t, std::string("the file ends where ") + what + " was expected");
   double v = 0.0;
-  if (!parse_number(t.text, v)) return lex.error(t, std::string(what) + ": expected a number, found " + quoted(t.text));
-  if (!std::isfinite(v)) return lex.error(t, std::string(what) + ": " + quoted(t.text) + " is not a finite number");
+  if (!parse_number(t.text, v)) return lex.error(t, std::string(what) + ": expected a number, found " + in_quotes(t.text));
+  if (!std::isfinite(v)) return lex.error(t, std::string(what) + ": " + in_quotes(t.text) + " is not a finite number");
   return v;
 }
 
@@ -130,11 +130,11 @@ Result<double> labelled_number(Lexer& lex, const Token& t, std::string_view labe
     double v = 0.0;
     const std::string_view rest = t.text.substr(label.size());
     if (!parse_number(rest, v) || !std::isfinite(v)) {
-      return lex.error(t.line, t.column + static_cast<int>(label.size()), std::string(what) + ": expected a number, found " + quoted(rest));
+      return lex.error(t.line, t.column + static_cast<int>(label.size()), std::string(what) + ": expected a number, found " + in_quotes(rest));
     }
     return v;
   }
-  if (!same_word(t.text, label)) return lex.error(t, "expected " + std::string(label) + ", found " + (t.text.empty() ? "the end of the file" : quoted(t.text)));
+  if (!same_word(t.text, label)) return lex.error(t, "expected " + std::string(label) + ", found " + (t.text.empty() ? "the end of the file" : in_quotes(t.text)));
   return number(lex, what);
 }
 
@@ -156,7 +156,7 @@ std::string unique_name(const std::vector<BvhJoint>& joints, std::string name) {
 Status read_hierarchy(Lexer& lex, Bvh& bvh) {
   const Token head = lex.next();
   if (!same_word(head.text, "HIERARCHY")) {
-    return lex.error(head, "expected HIERARCHY at the start of a BVH file, found " + (head.text.empty() ? std::string("nothing") : quoted(head.text)));
+    return lex.error(head, "expected HIERARCHY at the start of a BVH file, found " + (head.text.empty() ? std::string("nothing") : in_quotes(head.text)));
   }
   std::vector<int> open;             // joints whose braces are open, innermost last
   std::vector<char> has_offset;      // per joint
@@ -168,23 +168,23 @@ Status read_hierarchy(Lexer& lex, Bvh& bvh) {
     j.line = at.line;
     if (end_site) {
       const Token site = lex.next();
-      if (!same_word(site.text, "Site")) return lex.error(site, "expected \"Site\" after \"End\", found " + quoted(site.text));
+      if (!same_word(site.text, "Site")) return lex.error(site, "expected \"Site\" after \"End\", found " + in_quotes(site.text));
       j.name = unique_name(bvh.joints, bvh.joints[static_cast<std::size_t>(parent)].name + "_End");
     } else {
       const Token name = lex.next();
       if (name.text.empty() || name.text == "{" || name.text == "}") {
         return lex.error(name, "expected the joint's name after " + std::string(at.text) + ", found " +
-                                   (name.text.empty() ? std::string("the end of the file") : quoted(name.text)));
+                                   (name.text.empty() ? std::string("the end of the file") : in_quotes(name.text)));
       }
       for (const BvhJoint& other : bvh.joints) {
         if (other.name == name.text) {
-          return lex.error(name, "joint name " + quoted(name.text) + " is used twice (first on line " + std::to_string(other.line) + ")");
+          return lex.error(name, "joint name " + in_quotes(name.text) + " is used twice (first on line " + std::to_string(other.line) + ")");
         }
       }
       j.name = std::string(name.text);
     }
     const Token brace = lex.next();
-    if (brace.text != "{") return lex.error(brace, "expected \"{\" after " + quoted(j.name) + ", found " + (brace.text.empty() ? std::string("the end of the file") : quoted(brace.text)));
+    if (brace.text != "{") return lex.error(brace, "expected \"{\" after " + in_quotes(j.name) + ", found " + (brace.text.empty() ? std::string("the end of the file") : in_quotes(brace.text)));
     if (bvh.joints.size() >= 100000) return lex.error(at, "more than 100000 joints");
     bvh.joints.push_back(std::move(j));
     has_offset.push_back(0);
@@ -195,7 +195,7 @@ Status read_hierarchy(Lexer& lex, Bvh& bvh) {
   for (;;) {
     const Token t = lex.next();
     if (t.text.empty()) {
-      if (!open.empty()) return lex.error(t, "the file ends inside joint " + quoted(bvh.joints[static_cast<std::size_t>(open.back())].name) + " (a missing \"}\")");
+      if (!open.empty()) return lex.error(t, "the file ends inside joint " + in_quotes(bvh.joints[static_cast<std::size_t>(open.back())].name) + " (a missing \"}\")");
       return lex.error(t, "the file ends before MOTION");
     }
     if (open.empty()) {
@@ -207,11 +207,11 @@ Status read_hierarchy(Lexer& lex, Bvh& bvh) {
         if (bvh.joints.empty()) return lex.error(t, "MOTION before any ROOT: the file has no joints");
         return {};
       }
-      return lex.error(t, "expected ROOT or MOTION, found " + quoted(t.text));
+      return lex.error(t, "expected ROOT or MOTION, found " + in_quotes(t.text));
     }
     const int current = open.back();
     BvhJoint& joint = bvh.joints[static_cast<std::size_t>(current)];
-    const std::string where = (joint.end_site ? "End Site of " + quoted(bvh.joints[static_cast<std::size_t>(joint.parent)].name) : "joint " + quoted(joint.name));
+    const std::string where = (joint.end_site ? "End Site of " + in_quotes(bvh.joints[static_cast<std::size_t>(joint.parent)].name) : "joint " + in_quotes(joint.name));
     if (same_word(t.text, "OFFSET")) {
       if (has_offset[static_cast<std::size_t>(current)]) return lex.error(t, where + " has a second OFFSET");
       glm::dvec3 o;
@@ -228,19 +228,19 @@ Status read_hierarchy(Lexer& lex, Bvh& bvh) {
       const Token count = lex.next();
       double n = 0.0;
       if (!parse_number(count.text, n) || n != std::floor(n) || n < 0.0 || n > 6.0) {
-        return lex.error(count, "CHANNELS: expected a count from 0 to 6, found " + quoted(count.text));
+        return lex.error(count, "CHANNELS: expected a count from 0 to 6, found " + in_quotes(count.text));
       }
       std::vector<BvhChannel> channels;
       for (int k = 0; k < static_cast<int>(n); ++k) {
         const Token c = lex.next();
         const auto channel = channel_from_string(c.text);
         if (!channel) {
-          return lex.error(c, "CHANNELS: " + (c.text.empty() ? std::string("the file ends") : quoted(c.text) + " is not a channel") +
+          return lex.error(c, "CHANNELS: " + (c.text.empty() ? std::string("the file ends") : in_quotes(c.text) + " is not a channel") +
                                   " (expected Xposition, Yposition, Zposition, Xrotation, Yrotation or Zrotation; " + std::to_string(static_cast<int>(n)) +
                                   " were announced)");
         }
         for (const BvhChannel seen : channels) {
-          if (seen == *channel) return lex.error(c, "CHANNELS: " + quoted(c.text) + " appears twice");
+          if (seen == *channel) return lex.error(c, "CHANNELS: " + in_quotes(c.text) + " appears twice");
         }
         channels.push_back(*channel);
       }
@@ -253,9 +253,9 @@ Status read_hierarchy(Lexer& lex, Bvh& bvh) {
       if (!has_offset[static_cast<std::size_t>(current)]) return lex.error(t, where + " has no OFFSET");
       open.pop_back();
     } else if (same_word(t.text, "ROOT") || same_word(t.text, "MOTION")) {
-      return lex.error(t, quoted(t.text) + " inside " + where + " (a missing \"}\")");
+      return lex.error(t, in_quotes(t.text) + " inside " + where + " (a missing \"}\")");
     } else {
-      return lex.error(t, "expected OFFSET, CHANNELS, JOINT, End Site or \"}\" in " + where + ", found " + quoted(t.text));
+      return lex.error(t, "expected OFFSET, CHANNELS, JOINT, End Site or \"}\" in " + where + ", found " + in_quotes(t.text));
     }
   }
 }
@@ -269,7 +269,7 @@ Status read_motion(Lexer& lex, Bvh& bvh) {
   }
   const Token time_at = lex.next();
   if (!same_word(time_at.text, "Frame")) {
-    return lex.error(time_at, "expected \"Frame Time:\", found " + (time_at.text.empty() ? std::string("the end of the file") : quoted(time_at.text)));
+    return lex.error(time_at, "expected \"Frame Time:\", found " + (time_at.text.empty() ? std::string("the end of the file") : in_quotes(time_at.text)));
   }
   auto frame_time = labelled_number(lex, lex.next(), "Time:", "Frame Time");
   if (!frame_time) return tl::unexpected(frame_time.error());
@@ -306,8 +306,8 @@ Status read_motion(Lexer& lex, Bvh& bvh) {
         return lex.error(lex.line(), column, "frame " + std::to_string(frame) + " has more than the " + std::to_string(per_frame) + " numbers its channels need");
       }
       double v = 0.0;
-      if (!parse_number(token, v)) return lex.error(lex.line(), column, "frame " + std::to_string(frame) + ": expected a number, found " + quoted(token));
-      if (!std::isfinite(v)) return lex.error(lex.line(), column, "frame " + std::to_string(frame) + ": " + quoted(token) + " is not a finite number");
+      if (!parse_number(token, v)) return lex.error(lex.line(), column, "frame " + std::to_string(frame) + ": expected a number, found " + in_quotes(token));
+      if (!std::isfinite(v)) return lex.error(lex.line(), column, "frame " + std::to_string(frame) + ": " + in_quotes(token) + " is not a finite number");
       out[frame * per_frame + count++] = v;
       lex.set(end);
     }

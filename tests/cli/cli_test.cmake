@@ -243,6 +243,9 @@ if(EXISTS "${SHARED}/bvh/cmu_01_01.bvh")
   expect(RC 0 ERR "19 bones mapped" ARGS retarget ${SHARED}/bvh/cmu_01_01.bvh ${SHARED}/gltf/RiggedFigure/RiggedFigure.gltf ${TMP}/figure-walk.glb
          --map ${SCENES}/mocap/riggedfigure.bone-map.json)
   expect(RC 0 OUT "\"animation\":\"retargeted\"" ARGS pose ${TMP}/figure-walk.glb --at 0,10 --every 100)
+  expect(RC 0 ERR "foot skate 0.06[0-9]* before, [0-9.e-]* after" ARGS retarget ${SHARED}/bvh/cmu_01_01.bvh ${SHARED}/gltf/RiggedFigure/RiggedFigure.gltf
+         ${TMP}/figure-clean.glb --map ${SCENES}/mocap/riggedfigure.bone-map.json --fix-feet --filter 8)
+  expect(RC 0 OUT "\"animation\":\"retargeted\"" ARGS pose ${TMP}/figure-clean.glb --at 0,10 --every 100)
   expect(RC 0 ERR "19 bones mapped" ARGS retarget ${SHARED}/bvh/cmu_01_01.bvh ${SHARED}/gltf/CesiumMan/CesiumMan.gltf ${TMP}/cesium-walk.glb
          --save-map ${TMP}/cesium.bone-map.json --fps 24)
   file(READ ${TMP}/cesium.bone-map.json cesium_map)
