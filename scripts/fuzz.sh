@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: MIT
 # SPDX-FileCopyrightText: Kinema contributors
 # Builds the libFuzzer targets (the sanitize preset: clang, ASan+UBSan) and runs them for SECONDS in all (default 30;
-# two thirds to the animation readers (clips, glTF, IK chains, BVH), a third to the particle and fluid scene, OBJ and PLY readers)
+# two thirds to the animation readers (clips, glTF, IK chains, BVH, bone maps), a third to the particle and fluid scene, OBJ and PLY readers)
 # over seed corpora: the shipped clips, the shared glTF samples, the shipped scenes, the shipped PLY and a small OBJ
 # (copied into build/fuzz/ with the reader byte in front, never into the project).
 # Exits non-zero on a crash, leaving the crashing input in build/fuzz/.
@@ -23,6 +23,7 @@ for f in scenes/clips/*.json; do seed 0 "$f"; done
 for f in scenes/ik/*.json; do seed 3 "$f"; done
 # BVH: a small capture with every kind of block, and the first 60 kB of the shared CMU walk.
 printf '\x04HIERARCHY\nROOT Hips\n{\n\tOFFSET 0 1 0\n\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n\tJOINT Knee\n\t{\n\t\tOFFSET 0 -0.5 0\n\t\tCHANNELS 1 Xrotation\n\t\tEnd Site\n\t\t{\n\t\t\tOFFSET 0 -0.5 0\n\t\t}\n\t}\n}\nMOTION\nFrames: 2\nFrame Time: .5\n0 0 0 0 0 0 90\n1 2 3 10 20 30 -45\n' >"$corpus/small.bvh.4"
+seed 5 scenes/mocap/riggedfigure.bone-map.json
 if [ -f ../shared/data/bvh/cmu_01_01.bvh ]; then { printf '\x04'; head -c 60000 ../shared/data/bvh/cmu_01_01.bvh; } >"$corpus/cmu_head.bvh.4"; fi
 shared=../shared/data/gltf
 if [ -d "$shared" ]; then

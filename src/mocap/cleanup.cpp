@@ -308,4 +308,66 @@ Status remove_foot_skate(const skeleton::Skeleton& skeleton, const BoneMap& map,
   return {};
 }
 
+namespace {
+
+// The heading of a rotation about +y: where it takes +z, projected on the ground.
+float heading(const glm::quat& q) {
+  const glm::vec3 f = q * glm::vec3(0.0F, 0.0F, 1.0F);
+  return std::atan2(f.x, f.z);
+}
+
+// Moves and turns the hips of one pose in model space: their model position to `position`, their
+// model rotation turned by `turn` about +y, through their parent's model matrix.
+void place_hips(const skeleton::Skeleton& s, int hips, skeleton::Pose& pose, const std::vector<glm::mat4>& model, const glm::vec3& position,
+                const glm::quat& turn) {
+  const int parent = s.parents()[static_cast<std::size_t>(hips)];
+  const glm::mat4 parent_model = parent < 0 ? glm::mat4(1.0F) : model[static_cast<std::size_t>(parent)];
+  const glm::quat parent_rotation = parent < 0 ? glm::quat(1.0F, 0.0F, 0.0F, 0.0F) : skeleton::model_rotation(model, parent);
+  const auto h = static_cast<std::size_t>(hips);
+  pose.translation[h] = glm::vec3(glm::inverse(parent_model) * glm::vec4(position, 1.0F));
+  const glm::quat world = parent_rotation * pose.rotation[h];
+  pose.rotation[h] = glm::normalize(glm::conjugate(parent_rotation) * (turn * world));
+}
+
+}  // namespace
+
+Result<RootMotion> extract_root_motion(const skeleton::Skeleton& skeleton, const BoneMap& map, PoseSequence& poses, bool turn) {
+  const int hips = map[HumanBone::Hips];
+  if (hips < 0 || hips >= static_cast<int>(skeleton.joint_count())) return fail("extract_root_motion: the hips are not mapped");
+  RootMotion out;
+  if (poses.frames.empty()) return out;
+  std::vector<glm::mat4> model(skeleton.joint_count());
+  skeleton::local_to_model(skeleton, poses.frames[0], model);
+  const glm::vec3 start = at(model, hips);
+  const float start_heading = heading(skeleton::model_rotation(model, hips));
+  for (skeleton::Pose& pose : poses.frames) {
+    skeleton::local_to_model(skeleton, pose, model);
+    const glm::vec3 p = at(model, hips);
+    const glm::vec3 offset(p.x - start.x, 0.0F, p.z - start.z);
+    float yaw = turn ? heading(skeleton::model_rotation(model, hips)) - start_heading : 0.0F;
+    if (!out.yaw.empty()) {  // continuous across the heading's wrap at half a turn
+      const float last = out.yaw.back();
+      yaw = last + std::remainder(yaw - last, 2.0F * static_cast<float>(kPi));
+    }
+    out.offset.push_back(offset);
+    out.yaw.push_back(yaw);
+    place_hips(skeleton, hips, pose, model, p - offset, glm::angleAxis(-yaw, glm::vec3(0.0F, 1.0F, 0.0F)));
+  }
+  return out;
+}
+
+Status apply_root_motion(const skeleton::Skeleton& skeleton, const BoneMap& map, PoseSequence& poses, const RootMotion& motion) {
+  const int hips = map[HumanBone::Hips];
+  if (hips < 0 || hips >= static_cast<int>(skeleton.joint_count())) return fail("apply_root_motion: the hips are not mapped");
+  if (motion.offset.size() != poses.frames.size() || motion.yaw.size() != poses.frames.size()) {
+    return fail("apply_root_motion: the motion has " + std::to_string(motion.offset.size()) + " frames, the sequence " + std::to_string(poses.frames.size()));
+  }
+  std::vector<glm::mat4> model(skeleton.joint_count());
+  for (std::size_t f = 0; f < poses.frames.size(); ++f) {
+    skeleton::local_to_model(skeleton, poses.frames[f], model);
+    place_hips(skeleton, hips, poses.frames[f], model, at(model, hips) + motion.offset[f], glm::angleAxis(motion.yaw[f], glm::vec3(0.0F, 1.0F, 0.0F)));
+  }
+  return {};
+}
+
 }  // namespace kinema::mocap

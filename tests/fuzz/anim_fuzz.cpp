@@ -18,6 +18,7 @@
 #include "kinema/skeleton/ik_solvers.h"
 #include "kinema/skeleton/ik_sdls_buss2005.h"
 #include "kinema/skeleton/pose.h"
+#include "kinema/mocap/bone_map.h"
 #include "kinema/mocap/bvh.h"
 
 namespace {
@@ -115,13 +116,38 @@ void play_bvh(std::string_view text) {
   }
 }
 
+// A bone map JSON text on a skeleton with RiggedFigure's joint names (a chain; names are what
+// the reader checks), written back and read again.
+void read_bone_map(std::string_view text) {
+  static const kinema::skeleton::Skeleton skeleton = [] {
+    kinema::skeleton::RawSkeleton raw;
+    for (const char* name : {"torso_joint_1", "torso_joint_2", "torso_joint_3", "neck_joint_1", "neck_joint_2", "arm_joint_L_1", "arm_joint_L_2",
+                             "arm_joint_L_3", "arm_joint_R_1", "arm_joint_R_2", "arm_joint_R_3", "leg_joint_L_1", "leg_joint_L_2", "leg_joint_L_3",
+                             "leg_joint_L_5", "leg_joint_R_1", "leg_joint_R_2", "leg_joint_R_3", "leg_joint_R_5"}) {
+      kinema::skeleton::RawJoint j;
+      j.name = name;
+      j.parent = static_cast<int>(raw.joints.size()) - 1;
+      j.rest.translation = glm::vec3(0.0F, 0.1F, 0.0F);
+      raw.joints.push_back(j);
+    }
+    return kinema::skeleton::Skeleton::build(raw).value();
+  }();
+  auto map = kinema::mocap::bone_map_from_json_text(text, skeleton);
+  if (!map) return;
+  auto again = kinema::mocap::bone_map_from_json_text(kinema::mocap::bone_map_to_json_text(*map, skeleton), skeleton);
+  if (!again || again->joint != map->joint) __builtin_trap();  // what is written reads back the same
+  (void)kinema::mocap::guess_bone_map(skeleton);
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
-  const std::uint8_t kind = data[0] % 5;
+  const std::uint8_t kind = data[0] % 6;
   std::span<const std::uint8_t> file(data + 1, size - 1);
-  if (kind == 4) {
+  if (kind == 5) {
+    read_bone_map(std::string_view(reinterpret_cast<const char*>(file.data()), file.size()));
+  } else if (kind == 4) {
     play_bvh(std::string_view(reinterpret_cast<const char*>(file.data()), file.size()));
   } else if (kind == 0) {
     auto clip = kinema::anim::clip_from_json_text(std::string_view(reinterpret_cast<const char*>(file.data()), file.size()));

@@ -143,6 +143,37 @@ TEST(Cleanup, PlantedFeetMoveLessThanACentimetreAfterFootSkateRemoval) {
   EXPECT_NEAR(cleaned->duration(), 687.0 / 30.0, 1e-9);
 }
 
+// A walk played in place and back: in place the hips stay over their first spot (height free),
+// and putting the travel back gives the walk again.
+TEST(Cleanup, RootMotionComesOutAndGoesBackIn) {
+  const MotionCapture capture = to_motion_capture(read_bvh(KINEMA_SHARED_DATA_DIR "/bvh/cmu_01_01.bvh").value()).value();
+  const BoneMap map = preset_bone_map(capture.skeleton, BoneMapPreset::Cmu);
+  const PoseSequence walk = sample_poses(capture.skeleton, capture.clip, 1.0 / 30.0).value();
+  for (const bool turn : {false, true}) {
+    PoseSequence poses = walk;
+    const RootMotion motion = extract_root_motion(capture.skeleton, map, poses, turn).value();
+    std::vector<glm::mat4> m(capture.skeleton.joint_count()), original(capture.skeleton.joint_count());
+    skeleton::local_to_model(capture.skeleton, walk.frames[0], original);
+    const glm::vec3 start(original[0][3]);
+    float travelled = 0.0F;
+    for (std::size_t f = 0; f < poses.frames.size(); ++f) {
+      skeleton::local_to_model(capture.skeleton, poses.frames[f], m);
+      EXPECT_NEAR(m[0][3].x, start.x, 1e-3F);
+      EXPECT_NEAR(m[0][3].z, start.z, 1e-3F);
+      travelled = std::max(travelled, glm::length(motion.offset[f]));
+    }
+    EXPECT_GT(travelled, 20.0F);  // CMU 01_01 walks about 40 of its units (2.3 m)
+    ASSERT_TRUE(apply_root_motion(capture.skeleton, map, poses, motion));
+    float worst = 0.0F;
+    for (std::size_t f = 0; f < poses.frames.size(); f += 7) {
+      skeleton::local_to_model(capture.skeleton, poses.frames[f], m);
+      skeleton::local_to_model(capture.skeleton, walk.frames[f], original);
+      for (std::size_t j = 0; j < m.size(); ++j) worst = std::max(worst, glm::length(glm::vec3(m[j][3]) - glm::vec3(original[j][3])));
+    }
+    EXPECT_LT(worst, 1e-3F) << (turn ? "with the turn" : "travel only");
+  }
+}
+
 TEST(Cleanup, ContactsNeedTheLegs) {
   const skeleton::Character figure = skeleton::read_gltf_character(KINEMA_SHARED_DATA_DIR "/gltf/RiggedFigure/RiggedFigure.gltf").value();
   BoneMap map = read_bone_map_file(KINEMA_SOURCE_DIR "/scenes/mocap/riggedfigure.bone-map.json", figure.skeleton).value();

@@ -65,4 +65,17 @@ float foot_skate(const skeleton::Skeleton& skeleton, const BoneMap& map, const P
 Status remove_foot_skate(const skeleton::Skeleton& skeleton, const BoneMap& map, PoseSequence& poses, const FootContacts& contacts,
                          int blend = 4);
 
+/// The hips' travel over the ground, frame by frame (what extract_root_motion takes out).
+struct RootMotion {
+  std::vector<glm::vec3> offset;  ///< Per frame: the hips' horizontal (x, z) move from frame 0, in model space (y is 0).
+  std::vector<float> yaw;         ///< Per frame: the hips' turn about +y from frame 0 (radians; all 0 unless asked for).
+};
+
+/// A walk played in place: each frame's hips moved back over their frame-0 spot (their height kept)
+/// and, with `turn`, turned back by their heading's change about +y. Returns what was taken out.
+Result<RootMotion> extract_root_motion(const skeleton::Skeleton& skeleton, const BoneMap& map, PoseSequence& poses, bool turn = false);
+
+/// And back: the travel (and turn) put on again.
+Status apply_root_motion(const skeleton::Skeleton& skeleton, const BoneMap& map, PoseSequence& poses, const RootMotion& motion);
+
 }  // namespace kinema::mocap
