@@ -370,4 +370,82 @@ Status apply_root_motion(const skeleton::Skeleton& skeleton, const BoneMap& map,
   return {};
 }
 
+namespace {
+
+// Every joint's position relative to the hips' spot on the ground and heading, frame by frame.
+std::vector<std::vector<glm::vec3>> hips_relative(const skeleton::Skeleton& s, int hips, const PoseSequence& poses) {
+  std::vector<std::vector<glm::vec3>> out(poses.frames.size(), std::vector<glm::vec3>(s.joint_count()));
+  std::vector<glm::mat4> m(s.joint_count());
+  for (std::size_t f = 0; f < poses.frames.size(); ++f) {
+    skeleton::local_to_model(s, poses.frames[f], m);
+    const glm::vec3 h = at(m, hips);
+    const glm::quat back = glm::angleAxis(-heading(skeleton::model_rotation(m, hips)), glm::vec3(0.0F, 1.0F, 0.0F));
+    for (std::size_t j = 0; j < s.joint_count(); ++j) {
+      const glm::vec3 p = at(m, static_cast<int>(j));
+      out[f][j] = back * glm::vec3(p.x - h.x, p.y, p.z - h.z);
+    }
+  }
+  return out;
+}
+
+float pose_distance(const std::vector<glm::vec3>& a, const std::vector<glm::vec3>& b) {
+  float sum = 0.0F;
+  for (std::size_t j = 0; j < a.size(); ++j) sum += glm::length(a[j] - b[j]);
+  return a.empty() ? 0.0F : sum / static_cast<float>(a.size());
+}
+
+}  // namespace
+
+Result<Loop> find_loop(const skeleton::Skeleton& skeleton, const BoneMap& map, const PoseSequence& poses, const LoopOptions& options) {
+  const int hips = map[HumanBone::Hips];
+  if (hips < 0) return fail("find_loop: the hips are not mapped");
+  if (!(poses.frame_time > 0.0)) return fail("find_loop: the sequence has no frame time");
+  if (options.window < 1) return fail("find_loop: the window must be at least 1 frame");
+  const auto n = poses.frames.size();
+  const auto shortest = static_cast<std::size_t>(std::ceil(options.min_seconds / poses.frame_time));
+  const auto w = static_cast<std::size_t>(options.window);
+  if (n < shortest + w + 1) return fail("find_loop: the sequence (" + std::to_string(n) + " frames) is shorter than the shortest loop and its window");
+  if (n > 20000) return fail("find_loop: more than 20000 frames (compare a resampled sequence)");
+  const auto rel = hips_relative(skeleton, hips, poses);
+  Loop best;
+  best.distance = 1e30F;
+  for (std::size_t i = 0; i + shortest + w <= n; ++i) {
+    for (std::size_t j = i + shortest; j + w <= n; ++j) {
+      float d = 0.0F;
+      for (std::size_t k = 0; k < w && d < best.distance * static_cast<float>(w); ++k) d += pose_distance(rel[i + k], rel[j + k]);
+      d /= static_cast<float>(w);
+      if (d < best.distance) best = Loop{i, j, d};
+    }
+  }
+  return best;
+}
+
+Result<LoopedSequence> make_loop(const skeleton::Skeleton& skeleton, const BoneMap& map, const PoseSequence& poses, const Loop& loop, int blend) {
+  if (!(loop.first < loop.last && loop.last < poses.frames.size())) return fail("make_loop: the loop's frames are not in the sequence");
+  if (blend < 0) return fail("make_loop: blend must be 0 or more frames");
+  PoseSequence in_place = poses;
+  auto motion = extract_root_motion(skeleton, map, in_place, true);
+  if (!motion) return tl::unexpected(motion.error());
+  LoopedSequence out;
+  out.poses.frame_time = poses.frame_time;
+  out.poses.frames.assign(in_place.frames.begin() + static_cast<std::ptrdiff_t>(loop.first), in_place.frames.begin() + static_cast<std::ptrdiff_t>(loop.last));
+  out.travel = motion->offset[loop.last] - motion->offset[loop.first];
+  out.turn = motion->yaw[loop.last] - motion->yaw[loop.first];
+  // The seam: frame last - k eased towards frame first - k (the loop's wrap then steps from a frame
+  // like first - 1 to first).
+  const auto length = loop.last - loop.first;
+  const auto k_max = std::min<std::size_t>({static_cast<std::size_t>(blend), loop.first, length});
+  for (std::size_t k = 1; k <= k_max; ++k) {
+    const float t = 1.0F - static_cast<float>(k - 1) / static_cast<float>(k_max + 1);
+    skeleton::Pose& p = out.poses.frames[length - k];
+    const skeleton::Pose& q = in_place.frames[loop.first - k];
+    for (std::size_t j = 0; j < skeleton.joint_count(); ++j) {
+      p.translation[j] += t * (q.translation[j] - p.translation[j]);
+      p.rotation[j] = glm::normalize(glm::slerp(p.rotation[j], q.rotation[j], t));
+      p.scale[j] += t * (q.scale[j] - p.scale[j]);
+    }
+  }
+  return out;
+}
+
 }  // namespace kinema::mocap

@@ -174,6 +174,39 @@ TEST(Cleanup, RootMotionComesOutAndGoesBackIn) {
   }
 }
 
+// CMU 01_01's walk has a loop: a pair of frames a step cycle or more apart whose poses (about the
+// hips) are nearly the same; looped in place with its seam blended, the wrap is no bigger a step
+// than the loop's own frame-to-frame steps.
+TEST(Cleanup, FindsALoopInTheWalkAndBlendsItsSeam) {
+  const MotionCapture capture = to_motion_capture(read_bvh(KINEMA_SHARED_DATA_DIR "/bvh/cmu_01_01.bvh").value()).value();
+  const BoneMap map = preset_bone_map(capture.skeleton, BoneMapPreset::Cmu);
+  const PoseSequence walk = sample_poses(capture.skeleton, capture.clip, 1.0 / 30.0).value();
+  LoopOptions options;
+  options.min_seconds = 0.8;
+  const Loop loop = find_loop(capture.skeleton, map, walk, options).value();
+  const LoopedSequence looped = make_loop(capture.skeleton, map, walk, loop).value();
+  // The loop's frame-to-frame steps and its wrap (last frame to first), about the hips.
+  std::vector<std::vector<glm::mat4>> m(looped.poses.frames.size(), std::vector<glm::mat4>(capture.skeleton.joint_count()));
+  for (std::size_t f = 0; f < m.size(); ++f) skeleton::local_to_model(capture.skeleton, looped.poses.frames[f], m[f]);
+  const auto step = [&](std::size_t a, std::size_t b) {
+    float sum = 0.0F;
+    for (std::size_t j = 0; j < capture.skeleton.joint_count(); ++j) {
+      sum += glm::length((glm::vec3(m[a][j][3]) - glm::vec3(m[a][0][3])) - (glm::vec3(m[b][j][3]) - glm::vec3(m[b][0][3])));
+    }
+    return sum / static_cast<float>(capture.skeleton.joint_count());
+  };
+  float largest = 0.0F;
+  for (std::size_t f = 1; f < m.size(); ++f) largest = std::max(largest, step(f - 1, f));
+  const float wrap = step(m.size() - 1, 0);
+  std::printf("loop: frames %zu to %zu (%.2f s), pose distance %.3f; steps up to %.3f, the wrap %.3f; travel %.1f units, turn %.2f rad a cycle\n",
+              loop.first, loop.last, static_cast<double>(loop.last - loop.first) / 30.0, loop.distance, largest, wrap,
+              glm::length(looped.travel), looped.turn);
+  EXPECT_GE(static_cast<double>(loop.last - loop.first) / 30.0, 0.8);
+  EXPECT_LE(wrap, largest);
+  EXPECT_LT(loop.distance, largest);  // the frames matched are nearer than two frames in a row
+  EXPECT_GT(glm::length(looped.travel), 1.0F);  // a walk cycle moves on
+}
+
 TEST(Cleanup, ContactsNeedTheLegs) {
   const skeleton::Character figure = skeleton::read_gltf_character(KINEMA_SHARED_DATA_DIR "/gltf/RiggedFigure/RiggedFigure.gltf").value();
   BoneMap map = read_bone_map_file(KINEMA_SOURCE_DIR "/scenes/mocap/riggedfigure.bone-map.json", figure.skeleton).value();

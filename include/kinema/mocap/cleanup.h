@@ -78,4 +78,31 @@ Result<RootMotion> extract_root_motion(const skeleton::Skeleton& skeleton, const
 /// And back: the travel (and turn) put on again.
 Status apply_root_motion(const skeleton::Skeleton& skeleton, const BoneMap& map, PoseSequence& poses, const RootMotion& motion);
 
+/// A loop in a sequence: frames first .. last - 1 repeat, frame `last` being the one most like `first`.
+struct Loop {
+  std::size_t first = 0, last = 0;
+  float distance = 0.0F;  ///< Of the two frames' poses (see find_loop), in the skeleton's units.
+};
+
+struct LoopOptions {
+  double min_seconds = 0.5;  ///< The shortest loop looked for.
+  int window = 3;            ///< Frames compared from each end (so that poses alike but moving apart do not match).
+};
+
+/// The frame pair whose poses are nearest, at least min_seconds apart: the mean distance of every
+/// joint from where it is in the other frame, both taken relative to the hips' spot on the ground and
+/// heading, over `window` frames from each (Kovar, Gleicher and Pighin's point-cloud distance, 2002,
+/// without their fitted transform).
+Result<Loop> find_loop(const skeleton::Skeleton& skeleton, const BoneMap& map, const PoseSequence& poses, const LoopOptions& options = {});
+
+/// The loop as a sequence played in place, the seam blended over `blend` frames (each of the last
+/// frames eased towards the frame as far before `first`), with what one cycle travels and turns for a
+/// game to move the character by.
+struct LoopedSequence {
+  PoseSequence poses;
+  glm::vec3 travel{0.0F};  ///< Per cycle, model space, horizontal.
+  float turn = 0.0F;       ///< Per cycle, radians about +y.
+};
+Result<LoopedSequence> make_loop(const skeleton::Skeleton& skeleton, const BoneMap& map, const PoseSequence& poses, const Loop& loop, int blend = 6);
+
 }  // namespace kinema::mocap
