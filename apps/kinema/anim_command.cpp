@@ -165,6 +165,8 @@ CLI::App* add_convert_command(CLI::App& app, ConvertOptions& o) {
       "skinned stick figure (a tapered bone from each joint to each child) so that any viewer shows it;\n"
       "--scale S multiplies its lengths (0.056444 takes CMU's units to metres).\n"
       "walk.bvh -> out.bvh rewrites the capture with --order (rotation channels, default ZYX) at --fps.\n"
+      "A .bvh input can be cleaned on the way: --filter HZ (zero-phase low-pass), --in-place (the hips'\n"
+      "travel taken out), --loop SECONDS (cut to the best loop at least that long, in place, seam blended).\n"
       "in.gltf|in.glb -> out.bvh writes the character's skeleton and one animation (--clip NAME) at --fps\n"
       "(default 30) with --order; BVH has no scale (dropped, with a warning).\n"
       "Files are written atomically: a failed conversion leaves any earlier output untouched.");
@@ -176,6 +178,9 @@ CLI::App* add_convert_command(CLI::App& app, ConvertOptions& o) {
   cmd->add_option("--order", o.order, "BVH output: rotation channel order (default ZYX)");
   cmd->add_option("--fps", o.fps, "BVH output: frames a second (default: the input's, or 30)");
   cmd->add_option("--scale", o.scale, "BVH input: multiply lengths by this (default 1)");
+  cmd->add_option("--filter", o.filter, "BVH input: low-pass every joint at this cutoff (Hz), without lag");
+  cmd->add_flag("--in-place", o.in_place, "BVH input: take the hips' travel out (a walk in place)");
+  cmd->add_option("--loop", o.loop, "BVH input: cut to the best loop at least this many seconds long, in place, seam blended");
   return cmd;
 }
 
@@ -191,7 +196,7 @@ int run_convert_command(const ConvertOptions& o) {
     return error("convert", "--bake-fps: expected a rate from above 0 to 10000");
   }
   if (is_bvh(o.input) || is_bvh(o.output)) {
-    return run_bvh_convert({o.input, o.output, o.clip, o.root_offset, o.order, o.fps, o.scale, o.bake_fps});
+    return run_bvh_convert({o.input, o.output, o.clip, o.root_offset, o.order, o.fps, o.scale, o.bake_fps, o.filter, o.in_place, o.loop});
   }
   if (!is_gltf(o.input) && is_gltf(o.output)) {
     auto raw = anim::read_clip_file(o.input);

@@ -27,6 +27,9 @@ struct ConvertOptions {
   std::string order = "ZYX";          ///< BVH output: rotation channel order
   double fps = 0.0;                   ///< BVH output: frame rate (0: the input's, else 30)
   double scale = 1.0;                 ///< BVH input: lengths multiplied by this
+  double filter = 0.0;                ///< BVH input: low-pass cutoff (Hz)
+  bool in_place = false;              ///< BVH input: root motion out
+  double loop = 0.0;                  ///< BVH input: the best loop at least this long (s)
 };
 
 CLI::App* add_sample_command(CLI::App& app, SampleOptions& options);

@@ -130,32 +130,61 @@ int run_bvh_convert(const BvhConvertOptions& o) {
   if (is_bvh(o.input)) {
     auto loaded = load(o.input, o.root_offset, o.scale);
     if (!loaded) return bvh_error("convert", loaded.error().message);
+    if (!is_gltf(o.output) && !is_bvh(o.output)) return bvh_error("convert", "a .bvh converts to .gltf, .glb or .bvh, not " + o.output);
+    if (o.filter < 0.0 || !std::isfinite(o.filter)) return bvh_error("convert", "--filter: expected a cutoff in Hz above 0");
+    if (o.loop < 0.0 || !std::isfinite(o.loop)) return bvh_error("convert", "--loop: expected a length in seconds above 0");
+    auto s = mocap::bvh_skeleton(loaded->bvh, loaded->options);
+    if (!s) return bvh_error("convert", o.input + ": " + s.error().message);
+    auto raw = mocap::bvh_raw_clip(loaded->bvh, loaded->options);
+    if (!raw) return bvh_error("convert", o.input + ": " + raw.error().message);
+    const double frame_time = o.fps > 0.0 ? 1.0 / o.fps : loaded->bvh.frame_time;
+    if (o.filter > 0.0 || o.in_place || o.loop > 0.0) {
+      // Clean-up on evenly spaced poses, then back into a clip.
+      auto clip = anim::Clip::build(*raw);
+      if (!clip) return bvh_error("convert", o.input + ": " + clip.error().message);
+      auto poses = mocap::sample_poses(*s, *clip, frame_time);
+      if (!poses) return bvh_error("convert", poses.error().message);
+      const mocap::BoneMap map = mocap::guess_bone_map(*s);
+      if ((o.in_place || o.loop > 0.0) && map[mocap::HumanBone::Hips] < 0) {
+        return bvh_error("convert", o.input + ": no hips found among the joints (--in-place and --loop need them)");
+      }
+      if (o.filter > 0.0) {
+        if (auto ok = mocap::filter_poses(*s, *poses, o.filter); !ok) return bvh_error("convert", "--filter: " + ok.error().message);
+      }
+      if (o.loop > 0.0) {
+        mocap::LoopOptions lo;
+        lo.min_seconds = o.loop;
+        auto loop = mocap::find_loop(*s, map, *poses, lo);
+        if (!loop) return bvh_error("convert", "--loop: " + loop.error().message);
+        auto looped = mocap::make_loop(*s, map, *poses, *loop);
+        if (!looped) return bvh_error("convert", "--loop: " + looped.error().message);
+        std::cerr << "kinema convert: loop of frames " << loop->first << " to " << loop->last << " at " << 1.0 / frame_time
+                  << " frames a second, pose distance " << loop->distance << "\n";
+        *poses = std::move(looped->poses);
+      } else if (o.in_place) {
+        if (auto motion = mocap::extract_root_motion(*s, map, *poses); !motion) return bvh_error("convert", motion.error().message);
+      }
+      raw = mocap::to_raw_clip(*s, *poses);
+    }
+    raw->name = "bvh";
     if (is_gltf(o.output)) {
-      auto s = mocap::bvh_skeleton(loaded->bvh, loaded->options);
-      if (!s) return bvh_error("convert", o.input + ": " + s.error().message);
-      auto raw = mocap::bvh_raw_clip(loaded->bvh, loaded->options);
-      if (!raw) return bvh_error("convert", o.input + ": " + raw.error().message);
-      raw->name = "bvh";
       const anim::GltfAnimations file = mocap::stick_figure_gltf(*s, *raw);
       auto warnings = anim::write_gltf(o.output, file, {o.bake_fps, false});
       if (!warnings) return bvh_error("convert", warnings.error().message);
       for (const auto& w : *warnings) std::cerr << "kinema convert: warning: " << w << "\n";
       return 0;
     }
-    if (is_bvh(o.output)) {
-      auto capture = mocap::to_motion_capture(loaded->bvh, loaded->options);
-      if (!capture) return bvh_error("convert", o.input + ": " + capture.error().message);
-      mocap::BvhWriteOptions w;
-      w.order = *order;
-      w.frame_time = o.fps > 0.0 ? 1.0 / o.fps : capture->frame_time;
-      auto text = mocap::write_bvh(capture->skeleton, capture->clip, w);
-      if (!text) return bvh_error("convert", text.error().message);
-      for (const auto& warning : text->warnings) std::cerr << "kinema convert: warning: " << warning << "\n";
-      auto ok = write_file_atomically(o.output, text->text);
-      if (!ok) return bvh_error("convert", ok.error().message);
-      return 0;
-    }
-    return bvh_error("convert", "a .bvh converts to .gltf, .glb or .bvh, not " + o.output);
+    auto clip = anim::Clip::build(*raw);
+    if (!clip) return bvh_error("convert", clip.error().message);
+    mocap::BvhWriteOptions w;
+    w.order = *order;
+    w.frame_time = frame_time;
+    auto text = mocap::write_bvh(*s, *clip, w);
+    if (!text) return bvh_error("convert", text.error().message);
+    for (const auto& warning : text->warnings) std::cerr << "kinema convert: warning: " << warning << "\n";
+    auto ok = write_file_atomically(o.output, text->text);
+    if (!ok) return bvh_error("convert", ok.error().message);
+    return 0;
   }
   // glTF to BVH: the character's skeleton and one of its animations.
   auto character = skeleton::read_gltf_character(o.input);

@@ -26,6 +26,9 @@ struct BvhConvertOptions {
   double fps = 0.0;                   ///< BVH output: frames a second (0: the input's, else 30)
   double scale = 1.0;                 ///< BVH input: multiplies lengths (CMU's units to metres: 0.056444)
   double bake_fps = 60.0;             ///< glTF output
+  double filter = 0.0;                ///< BVH input: low-pass cutoff in Hz (0: none)
+  bool in_place = false;              ///< BVH input: the hips' travel taken out
+  double loop = 0.0;                  ///< BVH input: cut to the best loop at least this long (s; 0: none)
 };
 
 struct RetargetOptions {
