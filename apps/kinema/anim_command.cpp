@@ -181,6 +181,7 @@ CLI::App* add_convert_command(CLI::App& app, ConvertOptions& o) {
   cmd->add_option("--filter", o.filter, "BVH input: low-pass every joint at this cutoff (Hz), without lag");
   cmd->add_flag("--in-place", o.in_place, "BVH input: take the hips' travel out (a walk in place)");
   cmd->add_option("--loop", o.loop, "BVH input: cut to the best loop at least this many seconds long, in place, seam blended");
+  cmd->add_option("--loop-max", o.loop_max, "BVH input: and at most this many seconds long");
   return cmd;
 }
 
@@ -196,7 +197,7 @@ int run_convert_command(const ConvertOptions& o) {
     return error("convert", "--bake-fps: expected a rate from above 0 to 10000");
   }
   if (is_bvh(o.input) || is_bvh(o.output)) {
-    return run_bvh_convert({o.input, o.output, o.clip, o.root_offset, o.order, o.fps, o.scale, o.bake_fps, o.filter, o.in_place, o.loop});
+    return run_bvh_convert({o.input, o.output, o.clip, o.root_offset, o.order, o.fps, o.scale, o.bake_fps, o.filter, o.in_place, o.loop, o.loop_max});
   }
   if (!is_gltf(o.input) && is_gltf(o.output)) {
     auto raw = anim::read_clip_file(o.input);

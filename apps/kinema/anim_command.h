@@ -30,6 +30,7 @@ struct ConvertOptions {
   double filter = 0.0;                ///< BVH input: low-pass cutoff (Hz)
   bool in_place = false;              ///< BVH input: root motion out
   double loop = 0.0;                  ///< BVH input: the best loop at least this long (s)
+  double loop_max = 0.0;              ///< and at most this long (0: any)
 };
 
 CLI::App* add_sample_command(CLI::App& app, SampleOptions& options);

@@ -154,6 +154,7 @@ int run_bvh_convert(const BvhConvertOptions& o) {
       if (o.loop > 0.0) {
         mocap::LoopOptions lo;
         lo.min_seconds = o.loop;
+        lo.max_seconds = o.loop_max;
         auto loop = mocap::find_loop(*s, map, *poses, lo);
         if (!loop) return bvh_error("convert", "--loop: " + loop.error().message);
         auto looped = mocap::make_loop(*s, map, *poses, *loop);

@@ -29,6 +29,7 @@ struct BvhConvertOptions {
   double filter = 0.0;                ///< BVH input: low-pass cutoff in Hz (0: none)
   bool in_place = false;              ///< BVH input: the hips' travel taken out
   double loop = 0.0;                  ///< BVH input: cut to the best loop at least this long (s; 0: none)
+  double loop_max = 0.0;              ///< and at most this long (0: any)
 };
 
 struct RetargetOptions {

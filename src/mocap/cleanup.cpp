@@ -403,6 +403,10 @@ Result<Loop> find_loop(const skeleton::Skeleton& skeleton, const BoneMap& map, c
   if (options.window < 1) return fail("find_loop: the window must be at least 1 frame");
   const auto n = poses.frames.size();
   const auto shortest = static_cast<std::size_t>(std::ceil(options.min_seconds / poses.frame_time));
+  if (options.max_seconds < 0.0 || (options.max_seconds > 0.0 && options.max_seconds < options.min_seconds)) {
+    return fail("find_loop: max_seconds must be 0 (any) or at least min_seconds");
+  }
+  const std::size_t longest = options.max_seconds > 0.0 ? static_cast<std::size_t>(std::floor(options.max_seconds / poses.frame_time)) : n;
   const auto w = static_cast<std::size_t>(options.window);
   if (n < shortest + w + 1) return fail("find_loop: the sequence (" + std::to_string(n) + " frames) is shorter than the shortest loop and its window");
   if (n > 20000) return fail("find_loop: more than 20000 frames (compare a resampled sequence)");
@@ -410,7 +414,7 @@ Result<Loop> find_loop(const skeleton::Skeleton& skeleton, const BoneMap& map, c
   Loop best;
   best.distance = 1e30F;
   for (std::size_t i = 0; i + shortest + w <= n; ++i) {
-    for (std::size_t j = i + shortest; j + w <= n; ++j) {
+    for (std::size_t j = i + shortest; j + w <= n && j - i <= longest; ++j) {
       float d = 0.0F;
       for (std::size_t k = 0; k < w && d < best.distance * static_cast<float>(w); ++k) d += pose_distance(rel[i + k], rel[j + k]);
       d /= static_cast<float>(w);

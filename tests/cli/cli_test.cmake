@@ -232,7 +232,7 @@ if(EXISTS "${SHARED}/bvh/reference.json")
   expect(RC 0 OUT "\"frames\":688," ARGS sample ${TMP}/walk.bvh --frames 0)
   expect(RC 0 ARGS convert ${SHARED}/bvh/cmu_01_01.bvh ${TMP}/cmu-yxz.bvh --order YXZ)
   # Clean-up on the way: filtered, in place, and cut to a loop.
-  expect(RC 0 ERR "loop of frames [0-9]+ to [0-9]+ at 30 frames a second" ARGS convert ${SHARED}/bvh/cmu_01_01.bvh ${TMP}/cmu-loop.bvh --fps 30 --filter 6 --loop 0.8)
+  expect(RC 0 ERR "loop of frames [0-9]+ to [0-9]+ at 30 frames a second" ARGS convert ${SHARED}/bvh/cmu_01_01.bvh ${TMP}/cmu-loop.bvh --fps 30 --filter 6 --loop 0.8 --loop-max 1.5)
   expect(RC 0 OUT "\"frames\":" ARGS sample ${TMP}/cmu-loop.bvh --frames 0)
   expect(RC 0 ARGS convert ${SHARED}/bvh/cmu_01_01.bvh ${TMP}/cmu-in-place.glb --fps 30 --in-place --scale 0.056444)
   expect(RC 2 ERR "--filter: filter_poses: the cutoff must be above 0 and below half the frame rate" ARGS convert ${SHARED}/bvh/cmu_01_01.bvh ${TMP}/nofilter.bvh --fps 30 --filter 40)

@@ -205,6 +205,16 @@ TEST(Cleanup, FindsALoopInTheWalkAndBlendsItsSeam) {
   EXPECT_LE(wrap, largest);
   EXPECT_LT(loop.distance, largest);  // the frames matched are nearer than two frames in a row
   EXPECT_GT(glm::length(looped.travel), 1.0F);  // a walk cycle moves on
+  // One step cycle: at most 1.5 s.
+  options.max_seconds = 1.5;
+  const Loop cycle = find_loop(capture.skeleton, map, walk, options).value();
+  const double seconds = static_cast<double>(cycle.last - cycle.first) / 30.0;
+  std::printf("one cycle: frames %zu to %zu (%.2f s), pose distance %.3f\n", cycle.first, cycle.last, seconds, cycle.distance);
+  EXPECT_GE(seconds, 0.8);
+  EXPECT_LE(seconds, 1.5);
+  EXPECT_GE(cycle.distance, loop.distance);  // the best overall is no worse than the best short one
+  options.max_seconds = 0.5;
+  EXPECT_FALSE(find_loop(capture.skeleton, map, walk, options));
 }
 
 TEST(Cleanup, ContactsNeedTheLegs) {

@@ -86,6 +86,7 @@ struct Loop {
 
 struct LoopOptions {
   double min_seconds = 0.5;  ///< The shortest loop looked for.
+  double max_seconds = 0.0;  ///< The longest (0: any), to ask for one step cycle, say.
   int window = 3;            ///< Frames compared from each end (so that poses alike but moving apart do not match).
 };
 
