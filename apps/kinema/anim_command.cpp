@@ -186,7 +186,7 @@ CLI::App* add_convert_command(CLI::App& app, ConvertOptions& o) {
 }
 
 int run_sample_command(const SampleOptions& o) {
-  if (is_bvh(o.file)) return run_bvh_sample({o.file, o.at, o.fps, o.frames, o.root_offset});
+  if (is_bvh(o.file)) return run_bvh_sample(o);
   if (!o.frames.empty()) return error("sample", "--frames: only for BVH captures (give --at or --fps)");
   if (o.at.empty() && !(o.fps > 0.0)) return error("sample", "give the times with --at t1,t2,... or --fps N");
   return is_gltf(o.file) ? sample_gltf(o) : sample_clip(o);
@@ -197,7 +197,7 @@ int run_convert_command(const ConvertOptions& o) {
     return error("convert", "--bake-fps: expected a rate from above 0 to 10000");
   }
   if (is_bvh(o.input) || is_bvh(o.output)) {
-    return run_bvh_convert({o.input, o.output, o.clip, o.root_offset, o.order, o.fps, o.scale, o.bake_fps, o.filter, o.in_place, o.loop, o.loop_max});
+    return run_bvh_convert(o);
   }
   if (!is_gltf(o.input) && is_gltf(o.output)) {
     auto raw = anim::read_clip_file(o.input);

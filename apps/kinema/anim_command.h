@@ -10,7 +10,7 @@
 namespace kinema::cli {
 
 struct SampleOptions {
-  std::string file;  ///< .gltf, .glb or .json (a Kinema clip)
+  std::string file;  ///< .gltf, .glb, .bvh or .json (a Kinema clip)
   std::string at;    ///< times, "0,0.5,1"
   double fps = 0.0;  ///< or a rate: 0, 1/fps, ... up to the end, and the end itself
   std::string clip;  ///< only this animation (by name)
@@ -19,8 +19,8 @@ struct SampleOptions {
 };
 
 struct ConvertOptions {
-  std::string input;   ///< .json, .gltf or .glb
-  std::string output;  ///< .json, .gltf or .glb
+  std::string input;   ///< .json, .gltf, .glb or .bvh
+  std::string output;  ///< .json, .gltf, .glb or .bvh
   std::string clip;    ///< which animation of a glTF file becomes the clip file
   double bake_fps = 60.0;
   std::string root_offset = "added";  ///< BVH input

@@ -66,7 +66,7 @@ json vec(std::initializer_list<float> v) {
 
 }  // namespace
 
-int run_bvh_sample(const BvhSampleOptions& o) {
+int run_bvh_sample(const SampleOptions& o) {
   if (o.at.empty() && !(o.fps > 0.0) && o.frames.empty()) return bvh_error("sample", "give the times with --at t1,t2,..., --fps N or --frames f1,f2,...");
   auto loaded = load(o.file, o.root_offset, 1.0);
   if (!loaded) return bvh_error("sample", loaded.error().message);
@@ -123,7 +123,7 @@ int run_bvh_sample(const BvhSampleOptions& o) {
   return 0;
 }
 
-int run_bvh_convert(const BvhConvertOptions& o) {
+int run_bvh_convert(const ConvertOptions& o) {
   const auto order = anim::euler_order_from_string(o.order);
   if (!order) return bvh_error("convert", "--order: expected XYZ, XZY, YXZ, YZX, ZXY or ZYX (the rotation channels' order), found \"" + o.order + "\"");
   if (o.fps < 0.0 || !std::isfinite(o.fps) || o.fps > 10000.0) return bvh_error("convert", "--fps: expected a rate from above 0 to 10000");

@@ -7,30 +7,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "anim_command.h"
+
 namespace kinema::cli {
-
-struct BvhSampleOptions {
-  std::string file;
-  std::string at;
-  double fps = 0.0;
-  std::string frames;                 ///< or frame numbers, "0,10,2751": their times f x Frame Time
-  std::string root_offset = "added";  ///< "added" (three.js) or "ignored"
-};
-
-struct BvhConvertOptions {
-  std::string input;
-  std::string output;
-  std::string clip;                   ///< glTF input: which animation
-  std::string root_offset = "added";  ///< BVH input
-  std::string order = "ZYX";          ///< BVH output: rotation channel order
-  double fps = 0.0;                   ///< BVH output: frames a second (0: the input's, else 30)
-  double scale = 1.0;                 ///< BVH input: multiplies lengths (CMU's units to metres: 0.056444)
-  double bake_fps = 60.0;             ///< glTF output
-  double filter = 0.0;                ///< BVH input: low-pass cutoff in Hz (0: none)
-  bool in_place = false;              ///< BVH input: the hips' travel taken out
-  double loop = 0.0;                  ///< BVH input: cut to the best loop at least this long (s; 0: none)
-  double loop_max = 0.0;              ///< and at most this long (0: any)
-};
 
 struct RetargetOptions {
   std::string capture;     ///< .bvh
@@ -55,8 +34,8 @@ int run_retarget_command(const RetargetOptions& options);
 
 /// Prints {"file", "frames", "frame_time", "times", "joints": [{"name", "parent", "positions",
 /// "rotations"}]} (world space) and returns 0, or an error on stderr and 2.
-int run_bvh_sample(const BvhSampleOptions& options);
+int run_bvh_sample(const SampleOptions& options);
 /// Converts; returns 0, or 2 with an error on stderr (nothing written).
-int run_bvh_convert(const BvhConvertOptions& options);
+int run_bvh_convert(const ConvertOptions& options);
 
 }  // namespace kinema::cli
