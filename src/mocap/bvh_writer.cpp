@@ -35,7 +35,6 @@ glm::dvec3 nearest_equivalent(const glm::dvec3& a, const glm::dvec3& previous, a
 
 void append_number(std::string& out, double v, int precision) {
   char buffer[64];
-  if (v == 0.0) v = 0.0;  // no "-0.000000"
   std::snprintf(buffer, sizeof buffer, "%.*f", precision, v);
   // A value that rounds to zero prints as zero without a sign.
   if (buffer[0] == '-') {

@@ -82,7 +82,6 @@ std::vector<std::vector<glm::mat4>> models(const skeleton::Skeleton& s, const Po
   return m;
 }
 
-glm::vec3 at(const std::vector<glm::mat4>& m, int j) { return glm::vec3(m[static_cast<std::size_t>(j)][3]); }
 
 Status check_legs(const skeleton::Skeleton& s, const BoneMap& map) {
   for (const auto& [upper, lower, foot, name] : {std::tuple{HumanBone::LeftUpperLeg, HumanBone::LeftLowerLeg, HumanBone::LeftFoot, "left"},
@@ -213,21 +212,21 @@ Result<FootContacts> find_foot_contacts(const skeleton::Skeleton& skeleton, cons
   std::vector<glm::mat4> rest(skeleton.joint_count());
   skeleton::local_to_model(skeleton, skeleton.rest_pose(), rest);
   const int feet[2] = {map[HumanBone::LeftFoot], map[HumanBone::RightFoot]};
-  const float hip_height = at(rest, map[HumanBone::Hips]).y - std::min(at(rest, feet[0]).y, at(rest, feet[1]).y);
+  const float hip_height = skeleton::model_position(rest, map[HumanBone::Hips]).y - std::min(skeleton::model_position(rest, feet[0]).y, skeleton::model_position(rest, feet[1]).y);
   const float height = options.height >= 0.0F ? options.height : 0.08F * hip_height;
   const float speed = options.speed >= 0.0F ? options.speed : 0.4F * hip_height;
   FootContacts out;
   out.ground = 1e30F;
   for (const auto& frame : m)
-    for (const int foot : feet) out.ground = std::min(out.ground, at(frame, foot).y);
+    for (const int foot : feet) out.ground = std::min(out.ground, skeleton::model_position(frame, foot).y);
   const std::size_t n = m.size();
   out.on.assign(2, std::vector<char>(n, 0));
   for (std::size_t k = 0; k < 2; ++k) {
     bool planted = false;
     for (std::size_t f = 0; f < n; ++f) {
       const std::size_t a = f == 0 ? 0 : f - 1, b = std::min(n - 1, f + 1);
-      const float v = b > a ? glm::length(at(m[b], feet[k]) - at(m[a], feet[k])) / static_cast<float>(static_cast<double>(b - a) * poses.frame_time) : 0.0F;
-      const float h = at(m[f], feet[k]).y - out.ground;
+      const float v = b > a ? glm::length(skeleton::model_position(m[b], feet[k]) - skeleton::model_position(m[a], feet[k])) / static_cast<float>(static_cast<double>(b - a) * poses.frame_time) : 0.0F;
+      const float h = skeleton::model_position(m[f], feet[k]).y - out.ground;
       if (planted) {
         planted = !(h > 1.5F * height || v > 2.0F * speed);
       } else {
@@ -247,7 +246,7 @@ float foot_skate(const skeleton::Skeleton& skeleton, const BoneMap& map, const P
     glm::vec3 start(0.0F);
     for (std::size_t f = 0; f < m.size() && f < contacts.on[k].size(); ++f) {
       if (!contacts.on[k][f]) continue;
-      const glm::vec3 p = at(m[f], feet[k]);
+      const glm::vec3 p = skeleton::model_position(m[f], feet[k]);
       if (f == 0 || !contacts.on[k][f - 1]) start = p;
       worst = std::max(worst, glm::length(glm::vec2(p.x - start.x, p.z - start.z)));
     }
@@ -274,7 +273,7 @@ Status remove_foot_skate(const skeleton::Skeleton& skeleton, const BoneMap& map,
       if (!contacts.on[k][f] || (f > 0 && contacts.on[k][f - 1])) continue;
       std::size_t end = f;
       while (end < n && contacts.on[k][end]) ++end;
-      const glm::vec3 p = at(original[f], legs[k][2]);
+      const glm::vec3 p = skeleton::model_position(original[f], legs[k][2]);
       const glm::vec2 hold(p.x, p.z);
       const auto set = [&](std::ptrdiff_t g, float w) {
         if (g < 0 || g >= static_cast<std::ptrdiff_t>(n)) return;
@@ -295,10 +294,10 @@ Status remove_foot_skate(const skeleton::Skeleton& skeleton, const BoneMap& map,
       if (!(weight[f] > 0.0F)) continue;
       skeleton::Pose& pose = poses.frames[f];
       skeleton::local_to_model(skeleton, pose, model);
-      const glm::vec3 now = at(model, legs[k][2]);
+      const glm::vec3 now = skeleton::model_position(model, legs[k][2]);
       const glm::vec3 goal(now.x + weight[f] * (anchor[f].x - now.x), now.y, now.z + weight[f] * (anchor[f].y - now.z));
-      const glm::vec3 root = at(model, legs[k][0]);
-      const glm::vec3 axis = now - root, mid = at(model, legs[k][1]) - root;
+      const glm::vec3 root = skeleton::model_position(model, legs[k][0]);
+      const glm::vec3 axis = now - root, mid = skeleton::model_position(model, legs[k][1]) - root;
       skeleton::TwoBoneSettings settings;
       if (glm::dot(axis, axis) > 0.0F) settings.pole = mid - (glm::dot(mid, axis) / glm::dot(axis, axis)) * axis;
       const glm::quat foot_rotation = skeleton::model_rotation(model, legs[k][2]);
@@ -338,11 +337,11 @@ Result<RootMotion> extract_root_motion(const skeleton::Skeleton& skeleton, const
   if (poses.frames.empty()) return out;
   std::vector<glm::mat4> model(skeleton.joint_count());
   skeleton::local_to_model(skeleton, poses.frames[0], model);
-  const glm::vec3 start = at(model, hips);
+  const glm::vec3 start = skeleton::model_position(model, hips);
   const float start_heading = heading(skeleton::model_rotation(model, hips));
   for (skeleton::Pose& pose : poses.frames) {
     skeleton::local_to_model(skeleton, pose, model);
-    const glm::vec3 p = at(model, hips);
+    const glm::vec3 p = skeleton::model_position(model, hips);
     const glm::vec3 offset(p.x - start.x, 0.0F, p.z - start.z);
     float yaw = turn ? heading(skeleton::model_rotation(model, hips)) - start_heading : 0.0F;
     if (!out.yaw.empty()) {  // continuous across the heading's wrap at half a turn
@@ -365,7 +364,7 @@ Status apply_root_motion(const skeleton::Skeleton& skeleton, const BoneMap& map,
   std::vector<glm::mat4> model(skeleton.joint_count());
   for (std::size_t f = 0; f < poses.frames.size(); ++f) {
     skeleton::local_to_model(skeleton, poses.frames[f], model);
-    place_hips(skeleton, hips, poses.frames[f], model, at(model, hips) + motion.offset[f], glm::angleAxis(motion.yaw[f], glm::vec3(0.0F, 1.0F, 0.0F)));
+    place_hips(skeleton, hips, poses.frames[f], model, skeleton::model_position(model, hips) + motion.offset[f], glm::angleAxis(motion.yaw[f], glm::vec3(0.0F, 1.0F, 0.0F)));
   }
   return {};
 }
@@ -378,10 +377,10 @@ std::vector<std::vector<glm::vec3>> hips_relative(const skeleton::Skeleton& s, i
   std::vector<glm::mat4> m(s.joint_count());
   for (std::size_t f = 0; f < poses.frames.size(); ++f) {
     skeleton::local_to_model(s, poses.frames[f], m);
-    const glm::vec3 h = at(m, hips);
+    const glm::vec3 h = skeleton::model_position(m, hips);
     const glm::quat back = glm::angleAxis(-heading(skeleton::model_rotation(m, hips)), glm::vec3(0.0F, 1.0F, 0.0F));
     for (std::size_t j = 0; j < s.joint_count(); ++j) {
-      const glm::vec3 p = at(m, static_cast<int>(j));
+      const glm::vec3 p = skeleton::model_position(m, static_cast<int>(j));
       out[f][j] = back * glm::vec3(p.x - h.x, p.y, p.z - h.z);
     }
   }

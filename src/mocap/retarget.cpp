@@ -24,27 +24,26 @@ std::vector<glm::mat4> rest_model(const skeleton::Skeleton& s) {
   return m;
 }
 
-glm::vec3 position(const std::vector<glm::mat4>& m, int j) { return glm::vec3(m[static_cast<std::size_t>(j)][3]); }
 
 // The hips' height above the feet (the lower ankle) at rest; the lowest joint where no foot is mapped.
 float hip_height(const skeleton::Skeleton& s, const BoneMap& map, const std::vector<glm::mat4>& m) {
   float floor = 1e30F;
   for (const HumanBone b : {HumanBone::LeftFoot, HumanBone::RightFoot}) {
-    if (map[b] >= 0) floor = std::min(floor, position(m, map[b]).y);
+    if (map[b] >= 0) floor = std::min(floor, skeleton::model_position(m, map[b]).y);
   }
   if (floor == 1e30F) {
     for (std::size_t j = 0; j < s.joint_count(); ++j) floor = std::min(floor, m[j][3].y);
   }
-  return position(m, map[HumanBone::Hips]).y - floor;
+  return skeleton::model_position(m, map[HumanBone::Hips]).y - floor;
 }
 
 // The direction of bone b at rest: to the first bone further along that both maps have and that is
 // not at the same place.
 glm::vec3 rest_direction(HumanBone b, const BoneMap& map, const BoneMap& other, const std::vector<glm::mat4>& m) {
-  const glm::vec3 from = position(m, map[b]);
+  const glm::vec3 from = skeleton::model_position(m, map[b]);
   for (auto c = child_bone(b); c; c = child_bone(*c)) {
     if (map[*c] < 0 || other[*c] < 0) continue;
-    const glm::vec3 d = position(m, map[*c]) - from;
+    const glm::vec3 d = skeleton::model_position(m, map[*c]) - from;
     if (glm::dot(d, d) > 1e-12F) return d;
   }
   return glm::vec3(0.0F);
@@ -88,22 +87,20 @@ Result<Retargeter> Retargeter::build(const skeleton::Skeleton& source, const Bon
   if (r.bones_.size() < 2) return fail("the maps share fewer than two bones (the hips and one more are needed)");
   r.source_hips_ = source_map[HumanBone::Hips];
   r.target_hips_ = target_map[HumanBone::Hips];
-  r.source_hips_rest_ = position(sm, r.source_hips_);
-  r.target_hips_rest_ = position(tm, r.target_hips_);
+  r.target_hips_rest_ = skeleton::model_position(tm, r.target_hips_);
   const float hs = hip_height(source, source_map, sm), ht = hip_height(target, target_map, tm);
   if (!(hs > 0.0F) || !(ht > 0.0F)) return fail("the hips must stand above the feet in both rest poses (hip heights " + std::to_string(hs) + " and " + std::to_string(ht) + ")");
   r.scale_ = ht / hs;
   const int hp = target.parents()[static_cast<std::size_t>(r.target_hips_)];
   if (hp >= 0) {
     r.target_hips_parent_inverse_ = glm::inverse(tm[static_cast<std::size_t>(hp)]);
-    r.target_hips_parent_rotation_ = t_rest[static_cast<std::size_t>(hp)];
   }
   if (options.limb_ik) {
     // The figure's forward at rest (its left hip minus its right, turned a quarter about up), in the
     // hips' frame: knees bend towards it, elbows away, where a straight limb leaves it open.
     glm::vec3 forward(0.0F, 0.0F, 1.0F);
     if (target_map[HumanBone::LeftUpperLeg] >= 0 && target_map[HumanBone::RightUpperLeg] >= 0) {
-      const glm::vec3 across = position(tm, target_map[HumanBone::LeftUpperLeg]) - position(tm, target_map[HumanBone::RightUpperLeg]);
+      const glm::vec3 across = skeleton::model_position(tm, target_map[HumanBone::LeftUpperLeg]) - skeleton::model_position(tm, target_map[HumanBone::RightUpperLeg]);
       const glm::vec3 f = glm::cross(across, glm::vec3(0.0F, 1.0F, 0.0F));
       if (glm::dot(f, f) > 1e-12F) forward = glm::normalize(f);
     }
@@ -122,7 +119,7 @@ Result<Retargeter> Retargeter::build(const skeleton::Skeleton& source, const Bon
       }
       if (!ok || !skeleton::validate_chain(target, skeleton::IkChain(limb.target))) continue;
       const auto length = [](const std::vector<glm::mat4>& m, const std::array<int, 3>& j) {
-        return glm::length(position(m, j[1]) - position(m, j[0])) + glm::length(position(m, j[2]) - position(m, j[1]));
+        return glm::length(skeleton::model_position(m, j[1]) - skeleton::model_position(m, j[0])) + glm::length(skeleton::model_position(m, j[2]) - skeleton::model_position(m, j[1]));
       };
       const float ls = length(sm, limb.source), lt = length(tm, limb.target);
       if (!(ls > 0.0F) || !(lt > 0.0F)) continue;
@@ -184,11 +181,11 @@ void Retargeter::retarget(const skeleton::Pose& source_pose, skeleton::Pose& out
       from_root += source_world_[static_cast<std::size_t>(s.parents()[static_cast<std::size_t>(j)])] * source_pose.translation[static_cast<std::size_t>(j)];
     }
     const glm::vec3 reach = from_root * l.ratio;
-    const glm::vec3 root = position(target_model_, l.target[0]);
+    const glm::vec3 root = skeleton::model_position(target_model_, l.target[0]);
     skeleton::TwoBoneSettings settings;
     // The way the rotations bend it, or where a straight limb's middle joint points.
-    const glm::vec3 end = position(target_model_, l.target[2]), axis = end - root;
-    const glm::vec3 mid = position(target_model_, l.target[1]) - root;
+    const glm::vec3 end = skeleton::model_position(target_model_, l.target[2]), axis = end - root;
+    const glm::vec3 mid = skeleton::model_position(target_model_, l.target[1]) - root;
     const float along = glm::dot(axis, axis) > 0.0F ? glm::dot(mid, axis) / glm::dot(axis, axis) : 0.0F;
     const glm::vec3 off = mid - along * axis;
     settings.pole = glm::length(off) > 1e-3F * l.length ? off : target_world_[static_cast<std::size_t>(target_hips_)] * l.bend;

@@ -68,9 +68,8 @@ class Retargeter {
   std::vector<glm::quat> correction_;       // per bone: inverse(source rest world) * inverse(alignment) * target rest world, see retarget.cpp
   std::vector<int> bone_of_target_;         // per target joint: index into bones_, or -1
   int source_hips_ = -1, target_hips_ = -1;
-  glm::vec3 source_hips_rest_{0.0F}, target_hips_rest_{0.0F};
+  glm::vec3 target_hips_rest_{0.0F};
   glm::mat4 target_hips_parent_inverse_{1.0F};  // the hips' parent's rest model matrix, inverted
-  glm::quat target_hips_parent_rotation_{1.0F, 0.0F, 0.0F, 0.0F};
   float scale_ = 1.0F;
   struct Limb {
     std::array<int, 3> source, target;  // upper, lower, end joints

@@ -84,6 +84,11 @@ glm::quat rotation_between(const glm::vec3& from, const glm::vec3& to) noexcept;
 /// The model rotation of joint `joint` (its model matrix without scale).
 glm::quat model_rotation(std::span<const glm::mat4> model, int joint) noexcept;
 
+/// The model position of joint `joint` (its model matrix's translation).
+inline glm::vec3 model_position(std::span<const glm::mat4> model, int joint) noexcept {
+  return glm::vec3(model[static_cast<std::size_t>(joint)][3]);
+}
+
 /// The local rotation of joint `joint` (now `local`, under a parent whose model rotation is
 /// `parent_rotation`) after a model-space `turn` about its origin, less the limit's stiffness and
 /// clamped to the limit (when given): what every solver's turn of a joint comes down to.
