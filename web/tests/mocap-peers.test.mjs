@@ -18,27 +18,13 @@ import { BVHLoader } from 'three/examples/jsm/loaders/BVHLoader.js';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import * as SkeletonUtils from 'three/examples/jsm/utils/SkeletonUtils.js';
 
-globalThis.ProgressEvent ??= class ProgressEvent extends Event {
-  constructor(type, init = {}) {
-    super(type);
-    Object.assign(this, init);
-  }
-};
+import { inlineGltf } from './gltf-in-node.mjs';
+
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const shared = path.resolve(root, '../shared/data');
 const native = path.join(root, 'build/release/apps/kinema/kinema');
 const mapFile = path.join(root, 'scenes/mocap/riggedfigure.bone-map.json');
 
-/** A .gltf with its buffers inlined and its images dropped, as GLTFLoader.parse takes it in node. */
-function inlineGltf(file) {
-  const j = JSON.parse(fs.readFileSync(file, 'utf8'));
-  for (const b of j.buffers) b.uri = `data:application/octet-stream;base64,${fs.readFileSync(path.join(path.dirname(file), b.uri)).toString('base64')}`;
-  delete j.images;
-  delete j.textures;
-  delete j.samplers;
-  for (const m of j.materials ?? []) delete m.pbrMetallicRoughness?.baseColorTexture;
-  return JSON.stringify(j);
-}
 
 const parseGltf = (data) => new Promise((resolve, reject) => new GLTFLoader().parse(data, '', resolve, reject));
 

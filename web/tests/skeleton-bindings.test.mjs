@@ -14,17 +14,10 @@ import { fileURLToPath } from 'node:url';
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 
+import { inlineGltf } from './gltf-in-node.mjs';
 import { loadKinema } from './load-kinema.mjs';
 
 const kinema = await loadKinema();
-// three.js's FileLoader (which GLTFLoader uses for the inlined buffers) reports progress with the
-// browser's ProgressEvent, which node lacks.
-globalThis.ProgressEvent ??= class ProgressEvent extends Event {
-  constructor(type, init = {}) {
-    super(type);
-    Object.assign(this, init);
-  }
-};
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const shared = path.resolve(root, '../shared/data/gltf');
 const native = path.join(root, 'build/release/apps/kinema/kinema');
@@ -86,16 +79,6 @@ test('posing and skinning in wasm give the native command line\'s bits (kinema p
   figure.delete();
 });
 
-/** A .gltf with its buffers inlined and its images dropped, as three.js's GLTFLoader.parse takes it in node. */
-function inlineGltf(file) {
-  const j = JSON.parse(fs.readFileSync(file, 'utf8'));
-  for (const b of j.buffers) b.uri = `data:application/octet-stream;base64,${fs.readFileSync(path.join(path.dirname(file), b.uri)).toString('base64')}`;
-  delete j.images;
-  delete j.textures;
-  delete j.samplers;
-  for (const m of j.materials ?? []) delete m.pbrMetallicRoughness?.baseColorTexture;
-  return JSON.stringify(j);
-}
 
 test('a character\'s skinning matrices are three.js\'s bone matrices, and planted feet stay on the ground', async () => {
   for (const model of ['CesiumMan', 'RiggedFigure']) {
