@@ -265,14 +265,13 @@ BoneMap guess_bone_map(const skeleton::Skeleton& skeleton) {
                  {left ? HB::LeftLowerLeg : HB::RightLowerLeg, {"knee", "shin", "calf", "lower"}},
                  {left ? HB::LeftFoot : HB::RightFoot, {"foot", "ankle"}},
                  {left ? HB::LeftToes : HB::RightToes, {"toe", "toes", "ball"}}});
-    std::vector<int> arm_joints = arm;
     const bool has_shoulder = std::any_of(arm.begin(), arm.end(), [&](int j) { return has(w[static_cast<std::size_t>(j)], {"shoulder", "clavicle", "collar"}); });
     if (!has_shoulder) {
-      assign(arm_joints, {{left ? HB::LeftUpperArm : HB::RightUpperArm, {"upperarm", "upper", "up"}},
+      assign(arm, {{left ? HB::LeftUpperArm : HB::RightUpperArm, {"upperarm", "upper", "up"}},
                           {left ? HB::LeftLowerArm : HB::RightLowerArm, {"forearm", "fore", "elbow", "lower"}},
                           {left ? HB::LeftHand : HB::RightHand, {"hand", "wrist"}}});
     } else {
-      assign(arm_joints, {{left ? HB::LeftShoulder : HB::RightShoulder, {"shoulder", "clavicle", "collar"}},
+      assign(arm, {{left ? HB::LeftShoulder : HB::RightShoulder, {"shoulder", "clavicle", "collar"}},
                           {left ? HB::LeftUpperArm : HB::RightUpperArm, {"upperarm", "upper", "up"}},
                           {left ? HB::LeftLowerArm : HB::RightLowerArm, {"forearm", "fore", "elbow", "lower"}},
                           {left ? HB::LeftHand : HB::RightHand, {"hand", "wrist"}}});
