@@ -100,6 +100,6 @@ kinema_add_test_suite(kinema_skeleton_tests
 target_compile_definitions(kinema_skeleton_tests PRIVATE KINEMA_SHARED_DATA_DIR="${KINEMA_SHARED_DATA_DIR}" KINEMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 kinema_add_test_suite(kinema_mocap_tests
-  SOURCES mocap/bvh_test.cpp mocap/cleanup_test.cpp mocap/retarget_test.cpp
+  SOURCES mocap/bvh_test.cpp mocap/cleanup_test.cpp mocap/retarget_test.cpp mocap/walk_test.cpp
   DEPENDS kinema::mocap)
 target_compile_definitions(kinema_mocap_tests PRIVATE KINEMA_SHARED_DATA_DIR="${KINEMA_SHARED_DATA_DIR}" KINEMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

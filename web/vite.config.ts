@@ -53,6 +53,7 @@ export default defineConfig({
         integrators: resolve(import.meta.dirname, 'integrators.html'),
         fluid: resolve(import.meta.dirname, 'fluid.html'),
         ik: resolve(import.meta.dirname, 'ik.html'),
+        mocap: resolve(import.meta.dirname, 'mocap.html'),
         bench: resolve(import.meta.dirname, 'bench.html'),
       },
     },

@@ -34,6 +34,8 @@ int main(int argc, char** argv) {
   CLI::App* ik = kinema::cli::add_ik_command(app, ik_options);
   kinema::cli::RetargetOptions retarget_options;
   CLI::App* retarget = kinema::cli::add_retarget_command(app, retarget_options);
+  kinema::cli::WalkOptions walk_options;
+  CLI::App* walk = kinema::cli::add_walk_command(app, walk_options);
 
   try {
     app.parse(argc, argv);
@@ -58,5 +60,6 @@ int main(int argc, char** argv) {
   if (pose->parsed()) return kinema::cli::run_pose_command(pose_options);
   if (ik->parsed()) return kinema::cli::run_ik_command(ik_options);
   if (retarget->parsed()) return kinema::cli::run_retarget_command(retarget_options);
+  if (walk->parsed()) return kinema::cli::run_walk_command(walk_options);
   return 2;
 }

@@ -14,7 +14,9 @@
 #include "kinema/mocap/bvh.h"
 #include "kinema/mocap/cleanup.h"
 #include "kinema/mocap/retarget.h"
+#include "kinema/mocap/retarget_motion.h"
 #include "kinema/mocap/stick_figure.h"
+#include "kinema/mocap/walk.h"
 #include "kinema/skeleton/clip_binding.h"
 #include "kinema/skeleton/gltf_character.h"
 #include "kinema/skeleton/pose.h"
@@ -287,36 +289,61 @@ int run_retarget_command(const RetargetOptions& o) {
   auto retargeter = mocap::Retargeter::build(capture->skeleton, *source_map, character->skeleton, *target_map, options);
   if (!retargeter) return bvh_error(kCommand, retargeter.error().message + (o.map.empty() ? " (the character's map was guessed: give one with --map)" : ""));
   if (o.filter < 0.0 || !std::isfinite(o.filter)) return bvh_error(kCommand, "--filter: expected a cutoff in Hz above 0");
-  auto clip = retargeter->retarget_clip(capture->clip, 1.0 / o.fps);
-  if (!clip) return bvh_error(kCommand, clip.error().message);
-  if (o.filter > 0.0 || o.fix_feet) {
-    auto built = anim::Clip::build(*clip);
-    if (!built) return bvh_error(kCommand, built.error().message);
-    auto poses = mocap::sample_poses(character->skeleton, *built, 1.0 / o.fps);
-    if (!poses) return bvh_error(kCommand, poses.error().message);
-    if (o.filter > 0.0) {
-      if (auto ok = mocap::filter_poses(character->skeleton, *poses, o.filter); !ok) return bvh_error(kCommand, "--filter: " + ok.error().message);
-    }
-    if (o.fix_feet) {
-      auto contacts = mocap::find_foot_contacts(character->skeleton, *target_map, *poses);
-      if (!contacts) return bvh_error(kCommand, "--fix-feet: " + contacts.error().message);
-      const float before = mocap::foot_skate(character->skeleton, *target_map, *poses, *contacts);
-      if (auto ok = mocap::remove_foot_skate(character->skeleton, *target_map, *poses, *contacts); !ok) return bvh_error(kCommand, ok.error().message);
-      std::cerr << "kinema retarget: foot skate " << before << " before, " << mocap::foot_skate(character->skeleton, *target_map, *poses, *contacts)
-                << " after (the character's units)\n";
-    }
-    clip = mocap::to_raw_clip(character->skeleton, *poses);
+  mocap::MotionCleanup cleanup;
+  cleanup.filter = o.filter;
+  cleanup.fix_feet = o.fix_feet;
+  auto motion = mocap::retarget_motion(*retargeter, capture->clip, *target_map, 1.0 / o.fps, cleanup);
+  if (!motion) return bvh_error(kCommand, motion.error().message);
+  if (o.fix_feet) {
+    std::cerr << "kinema retarget: foot skate " << motion->skate_before << " before, " << motion->skate_after << " after (the character's units)\n";
   }
-  clip->name = "retargeted";
+  auto clip = mocap::to_raw_clip(character->skeleton, motion->poses);
+  clip.name = "retargeted";
   if (!o.save_map.empty()) {
     auto ok = write_file_atomically(o.save_map, mocap::bone_map_to_json_text(*target_map, character->skeleton));
     if (!ok) return bvh_error(kCommand, ok.error().message);
   }
-  file->clips.assign(1, std::move(*clip));
+  file->clips.assign(1, std::move(clip));
   auto warnings = anim::write_gltf(o.output, *file, {60.0, false});
   if (!warnings) return bvh_error(kCommand, warnings.error().message);
   for (const auto& w : *warnings) std::cerr << "kinema retarget: warning: " << w << "\n";
   std::cerr << "kinema retarget: " << retargeter->bones().size() << " bones mapped, hips scaled by " << retargeter->scale() << "\n";
+  return 0;
+}
+
+CLI::App* add_walk_command(CLI::App& app, WalkOptions& o) {
+  CLI::App* cmd = app.add_subcommand("walk", "Write a procedural walk as a BVH capture (the studio's example)");
+  cmd->footer(R"(A figure named as the CMU database's captures are (Hips, LeftUpLeg, ..., metres, facing +z) walks
+straight along +z: each foot planted for --duty of the gait cycle, its ankle still, then swung one
+stride forward on a cycloid; the hips bob, sway and turn; legs by two-bone IK, arms swinging against
+the legs. scenes/mocap/walk.bvh is `kinema walk scenes/mocap/walk.bvh` (docs/mocap.md).)");
+  cmd->add_option("output", o.output, "the .bvh to write")->required();
+  cmd->add_option("--speed", o.speed, "metres a second (default 1)");
+  cmd->add_option("--cycle", o.cycle, "seconds per gait cycle, two steps (default 1)");
+  cmd->add_option("--duty", o.duty, "the share of a cycle each foot is down, above 0.5 and below 1 (default 0.6)");
+  cmd->add_option("--seconds", o.seconds, "the capture's length (default 4)");
+  cmd->add_option("--fps", o.fps, "frames a second (default 60)");
+  cmd->add_option("--step-height", o.step_height, "the swinging ankle's lift in metres (default 0.08)");
+  return cmd;
+}
+
+int run_walk_command(const WalkOptions& o) {
+  constexpr const char* kCommand = "walk";
+  if (!is_bvh(o.output)) return bvh_error(kCommand, o.output + ": expected a .bvh file name to write");
+  mocap::WalkSettings settings;
+  settings.speed = o.speed;
+  settings.cycle = o.cycle;
+  settings.duty = o.duty;
+  settings.seconds = o.seconds;
+  settings.fps = o.fps;
+  settings.step_height = o.step_height;
+  auto walk = mocap::procedural_walk(settings);
+  if (!walk) return bvh_error(kCommand, walk.error().message);
+  mocap::BvhWriteOptions options;
+  options.frame_time = walk->frame_time;
+  auto text = mocap::write_bvh(walk->skeleton, walk->clip, options);
+  if (!text) return bvh_error(kCommand, text.error().message);
+  if (auto ok = write_file_atomically(o.output, text->text); !ok) return bvh_error(kCommand, ok.error().message);
   return 0;
 }
 

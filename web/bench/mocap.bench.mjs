@@ -33,6 +33,20 @@ const wasm = {
   parse: ms(() => (sink += kinema.benchBvhParse(1, false)), 1),
   parseImport: ms(() => (sink += kinema.benchBvhParse(1, true)), 1),
 };
+// The studio page's work on a change of option: the whole capture retargeted onto RiggedFigure at
+// 30 frames a second (MocapStudio.retarget: retarget_motion, the clip built, the ankles found).
+const figureDir = path.resolve(here, '../../../shared/data/gltf/RiggedFigure');
+const studio = new kinema.MocapStudio();
+studio.loadCapture('cmu_01_01.bvh', new TextEncoder().encode(text));
+studio.addCharacterFile('RiggedFigure0.bin', fs.readFileSync(path.join(figureDir, 'RiggedFigure0.bin')));
+studio.loadCharacter('RiggedFigure.gltf', fs.readFileSync(path.join(figureDir, 'RiggedFigure.gltf')));
+studio.loadMap(1, fs.readFileSync(path.resolve(here, '../../scenes/mocap/riggedfigure.bone-map.json'), 'utf8'));
+const page = {};
+for (const [name, filter, fix] of [['plain', 0, false], ['cleaned', 8, true]]) {
+  studio.setOptions(true, true, true, filter, fix, 30);
+  page[name] = ms(() => (sink += studio.retarget().length + studio.frameCount()), 1);
+}
+studio.delete();
 const loader = new BVHLoader();
 const three = ms(() => (sink += loader.parse(text).clip.tracks.length), 1);
 
@@ -61,4 +75,9 @@ console.log('| work (ms per file) | native | wasm | three.js BVHLoader.parse | w
 console.log('|---|---:|---:|---:|---:|---:|');
 console.log(`| parse (text to numbers) | ${f(native.parse)} | ${f(wasm.parse)} | - | ${ratio(wasm.parse, native.parse)} | ${ratio(three, wasm.parse)} |`);
 console.log(`| parse with import (skeleton and clip) | ${f(native.parseImport)} | ${f(wasm.parseImport)} | ${f(three)} | ${ratio(wasm.parseImport, native.parseImport)} | ${ratio(three, wasm.parseImport)} |`);
+console.log('');
+console.log('| the mocap page, CMU 01_01 onto RiggedFigure at 30 fps (688 frames), wasm | ms per retarget | us per frame |');
+console.log('|---|---:|---:|');
+console.log(`| rotations and limb IK | ${f(page.plain)} | ${f((1000 * page.plain) / 688)} |`);
+console.log(`| with an 8 Hz filter and foot-skate removal | ${f(page.cleaned)} | ${f((1000 * page.cleaned) / 688)} |`);
 if (!Number.isFinite(sink)) console.log('(checksum not finite)');

@@ -17,6 +17,7 @@ import easingRow from '../../scenes/clips/easing-row.json?raw';
 import lectureBall from '../../scenes/clips/lecture-ball.json?raw';
 import './style.css';
 import { loadEngine } from './engine';
+import { download, onFilesDropped } from './files';
 import { FrameHud } from './hud';
 import type { AnimClip } from './kinema';
 import { addStudioLights, createView3d } from './view3d';
@@ -253,14 +254,6 @@ function removeKey(): void {
   edit(clip.removeKey(state.track, state.key));
 }
 
-function download(blob: Blob, name: string): void {
-  const a = document.createElement('a');
-  a.href = URL.createObjectURL(blob);
-  a.download = name;
-  a.click();
-  setTimeout(() => URL.revokeObjectURL(a.href), 1000);
-}
-
 function describe(): void {
   const lines = [`<b>${clip.name() || '(unnamed)'}</b>: ${clip.duration().toFixed(3)} s, ${clip.trackCount()} tracks`];
   infoEl.innerHTML = lines.join('<br>');
@@ -395,16 +388,7 @@ document.getElementById('open-json')!.addEventListener('change', (ev) => {
   void openFiles([...(input.files ?? [])]);
   input.value = '';
 });
-view.addEventListener('dragover', (ev) => {
-  ev.preventDefault();
-  view.classList.add('dragging');
-});
-view.addEventListener('dragleave', () => view.classList.remove('dragging'));
-view.addEventListener('drop', (ev) => {
-  ev.preventDefault();
-  view.classList.remove('dragging');
-  void openFiles([...(ev.dataTransfer?.files ?? [])]);
-});
+onFilesDropped(view, (files) => void openFiles(files));
 
 // --- the timeline: dope sheet and graph editor ------------------------------------------------------
 const timeline = document.getElementById('timeline') as HTMLCanvasElement;

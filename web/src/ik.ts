@@ -14,7 +14,6 @@
 import GUI from 'lil-gui';
 import * as THREE from 'three';
 import { TransformControls } from 'three/examples/jsm/controls/TransformControls.js';
-import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 
 import armChain from '../../scenes/ik/arm.json?raw';
 import treeChain from '../../scenes/ik/tree-y.json?raw';
@@ -22,6 +21,7 @@ import './style.css';
 import { loadEngine } from './engine';
 import { FrameHud } from './hud';
 import type { Figure, IkRig, IkSolver } from './kinema';
+import { fetchModel, servedModels, skinFromEngine } from './models';
 import { addStudioLights, createView3d } from './view3d';
 
 const kinema = await loadEngine();
@@ -297,47 +297,18 @@ async function loadCharacter(): Promise<void> {
     showError(`${state.model} is not served here: the studio serves ../shared/data/gltf when it is beside the checkout`);
     return;
   }
-  const base = `models/${state.model}/`;
-  const text = await (await fetch(`${base}${state.model}.gltf`)).text();
-  const json = JSON.parse(text) as { buffers: { uri: string }[]; images?: unknown; textures?: unknown; samplers?: unknown;
-    materials?: { pbrMetallicRoughness?: { baseColorTexture?: unknown } }[] };
+  const served = await fetchModel(state.model);
   const f = new kinema.Figure();
-  for (const b of json.buffers) f.addFile(b.uri, new Uint8Array(await (await fetch(base + b.uri)).arrayBuffer()));
-  const message = f.load(`${state.model}.gltf`, new TextEncoder().encode(text));
+  for (const [uri, bytes] of served.buffers) f.addFile(uri, bytes);
+  const message = f.load(served.file, served.bytes);
   if (message) {
     showError(message);
     f.delete();
     return;
   }
   figure = f;
-  // three.js draws the meshes (without their textures, which the samples here lack).
-  delete json.images;
-  delete json.textures;
-  delete json.samplers;
-  for (const m of json.materials ?? []) delete m.pbrMetallicRoughness?.baseColorTexture;
-  const gltf = await new GLTFLoader().parseAsync(JSON.stringify(json), base);
-  const model = gltf.scene;
-  character.add(model);
-  model.traverse((o) => {
-    const s = o as THREE.SkinnedMesh;
-    if (!s.isSkinnedMesh) return;
-    s.frustumCulled = false;
-    skinnedMeshes.push(s);
-  });
-  // GPU skinning from Kinema's matrices: three.js's skeleton update copies them, one view per frame.
-  const nodes = gltf.parser.json.nodes as { skin?: number }[];
-  for (const s of skinnedMeshes) {
-    // The glTF skin of the node that draws this mesh (three.js keeps the node index in its associations).
-    const node = gltf.parser.associations.get(s)?.nodes ?? (s.parent ? gltf.parser.associations.get(s.parent)?.nodes : undefined);
-    const skinIndex = node !== undefined ? (nodes[node]?.skin ?? 0) : 0;
-    const skeleton = s.skeleton;
-    skeleton.update = () => {
-      const m = figure?.skinMatrices(skinIndex);
-      if (!m) return;
-      skeleton.boneMatrices?.set(m);
-      if (skeleton.boneTexture) skeleton.boneTexture.needsUpdate = true;
-    };
-  }
+  character.add(served.gltf.scene);
+  skinnedMeshes = skinFromEngine(served.gltf, (skin) => figure?.skinMatrices(skin) ?? null);
   // The dual quaternion copy, skinned by Kinema on the CPU, beside it.
   for (let m = 0; m < Math.min(figure.meshCount(), skinnedMeshes.length); m++) {
     const geometry = new THREE.BufferGeometry();
@@ -488,12 +459,7 @@ view.addEventListener('pointerdown', (e) => {
 });
 
 // Which models the studio serves (the glTF samples beside the checkout, when they are there).
-try {
-  const r = await fetch('models/index.json');
-  availableModels = r.ok ? ((await r.json()) as string[]) : [];
-} catch {
-  availableModels = [];
-}
+availableModels = await servedModels();
 
 switchScene();
 resize();

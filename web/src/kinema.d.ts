@@ -258,7 +258,71 @@ export interface Figure extends EmbindObject {
   jointPositions(): Float32Array;
 }
 
+/** The mocap page's session (web/bindings/mocap_bindings.cpp): a BVH capture, a glTF character, the
+ *  two bone maps and the capture retargeted onto the character and cleaned. */
+export interface MocapStudio extends EmbindObject {
+  /** A BVH file's bytes: '' or the error ('walk.bvh:12:5: ...'). */
+  loadCapture(name: string, bytes: Uint8Array): string;
+  hasCapture(): boolean;
+  captureJointCount(): number;
+  captureJointName(j: number): string;
+  captureParent(j: number): number;
+  captureFrameCount(): number;
+  captureFrameTime(): number;
+  captureDuration(): number;
+  /** The capture's joints at t, x, y, z per joint (its own units). */
+  capturePositions(t: number): Float32Array;
+  /** A .gltf's .bin, before loadCharacter. */
+  addCharacterFile(uri: string, bytes: Uint8Array): void;
+  /** A skinned .gltf or .glb: '' or the error. */
+  loadCharacter(name: string, bytes: Uint8Array): string;
+  hasCharacter(): boolean;
+  characterJointCount(): number;
+  characterJointName(j: number): string;
+  characterParent(j: number): number;
+  characterJointOfNode(node: number): number;
+  /** The 22 human bones (hips, spine, ..., rightToes). */
+  boneCount(): number;
+  boneName(b: number): string;
+  /** Side 0: the capture's map, 1: the character's; the joint of bone b or -1. */
+  mappedJoint(side: 0 | 1, b: number): number;
+  setMappedJoint(side: 0 | 1, b: number, joint: number): boolean;
+  guessMaps(): void;
+  /** A kinema-bone-map JSON file. */
+  mapJson(side: 0 | 1): string;
+  loadMap(side: 0 | 1, text: string): string;
+  setOptions(rootMotion: boolean, alignRest: boolean, limbIk: boolean, filterHz: number, fixFeet: boolean, fps: number): void;
+  /** '' or the error (the last motion stays). */
+  retarget(): string;
+  hasMotion(): boolean;
+  frameCount(): number;
+  frameTime(): number;
+  duration(): number;
+  /** The character's hip height over the capture's. */
+  scale(): number;
+  bonesRetargeted(): number;
+  /** The most a planted ankle slides during one contact, before and after foot-skate removal. */
+  skateBefore(): number;
+  skateAfter(): number;
+  ground(): number;
+  /** Foot k's contacts, a byte per frame (1: planted); null without feet. */
+  contacts(k: 0 | 1): Uint8Array | null;
+  /** Foot k's ankle every frame, x, y, z per frame. */
+  ankles(k: 0 | 1): Float32Array;
+  /** [left, right]: how far each planted ankle has slid since its contact began, at frame f. */
+  skateAt(f: number): Float32Array;
+  update(t: number): void;
+  characterPositions(): Float32Array;
+  skinMatrices(s: number): Float32Array | null;
+  /** The character with the motion as .glb bytes; null on error (error()). */
+  exportGlb(): Uint8Array | null;
+  /** The motion on the character's skeleton as BVH; '' on error (error()). */
+  exportBvh(): string;
+  error(): string;
+}
+
 export interface KinemaModule {
+  MocapStudio: new () => MocapStudio;
   IkRig: new () => IkRig;
   Figure: new () => Figure;
   ParticleWorld: new () => ParticleWorld;

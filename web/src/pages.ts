@@ -44,4 +44,10 @@ export const pages: StudioPage[] = [
     summary:
       'Forward kinematics joint by joint, then drag a target and watch a chain follow by CCD, FABRIK, Jacobian transpose, damped or selectively damped least squares or two-bone IK, within hinge and cone limits, with iterations, error and microseconds per solve; a Y tree with two targets; a glTF character walking on rippled ground with its feet planted, its head following the mouse, skinned by three.js from Kinema\'s matrices beside Kinema\'s own dual quaternion skinning.',
   },
+  {
+    href: 'mocap.html',
+    title: 'Motion capture',
+    summary:
+      'Open a BVH capture (the page starts on Kinema\'s own procedural walk) and watch it on a stick figure and, beside it, retargeted onto RiggedFigure or CesiumMan: each foot\'s contacts drawn on the floor and its skate measured live, with foot-skate removal and a low-pass filter to toggle, the bone maps as an editable table, scrub, speed and loop, and the result exported as glTF or BVH.',
+  },
 ];

@@ -838,3 +838,81 @@ test('the IK page\'s character draws with a clean console and its feet stay on t
   assert.deepEqual(problems, []);
   await page.close();
 });
+
+test('the mocap page plays CMU 01_01 on the stick figure and the character, and foot-skate removal lowers the skate shown', async () => {
+  const { page, problems } = await open('mocap.html?autoplay=0');
+  await page.waitForFunction(() => window.__studio.loaded().motion && window.__studio.loaded().meshes > 0, null, { timeout: 30000 });
+  assert.equal((await page.evaluate(() => window.__studio.loaded())).capture, 'walk.bvh', 'the page opens on Kinema\'s own walk');
+  // CMU 01_01 through the file picker.
+  await page.setInputFiles('#open-file', path.resolve(webRoot, '../../shared/data/bvh/cmu_01_01.bvh'));
+  await page.waitForFunction(() => window.__studio.loaded().capture === 'cmu_01_01.bvh', null, { timeout: 30000 });
+  const frame = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  // Both figures play: the stick figure's and the character's joints move between two times.
+  const at = async (t) => {
+    await page.evaluate((t) => { window.__studio.state.time = t; }, t);
+    await frame();
+    return page.evaluate(() => ({ stick: Array.from(window.__studio.studio.capturePositions(window.__studio.state.time)),
+      figure: Array.from(window.__studio.studio.characterPositions()), error: document.getElementById('error').textContent }));
+  };
+  const a = await at(3.0);
+  const b = await at(3.5);
+  // Side by side: the capture's hips (scaled to the character's) beside the retargeted ones.
+  const hips = await page.evaluate(() => window.__studio.hips());
+  assert.ok(Math.abs(hips.stick[1] - hips.character[1]) < 1e-3 && Math.abs(hips.stick[2] - hips.character[2]) < 1e-3 && hips.stick[0] < hips.character[0] - 0.3,
+    `the stick figure walks beside the character: hips at ${hips.stick} and ${hips.character}`);
+  const moved = (p, q) => Math.max(...p.map((v, i) => Math.abs(v - q[i])));
+  assert.equal(a.error, '', 'no error shown');
+  assert.ok(moved(a.stick, b.stick) > 1, `the stick figure moves (${moved(a.stick, b.stick)} capture units)`);
+  assert.ok(moved(a.figure, b.figure) > 0.05, `the character moves (${moved(a.figure, b.figure)} m)`);
+  // The skate shown, over a stretch of frames, with foot-skate removal off and then on.
+  const shown = async (fix) => {
+    await page.evaluate((fix) => {
+      window.__studio.state.fixFeet = fix;
+      window.__studio.retarget();
+    }, fix);
+    let worst = 0;
+    for (let t = 2; t < 8; t += 0.2) {
+      await page.evaluate((t) => { window.__studio.state.time = t; }, t);
+      await frame();
+      worst = Math.max(worst, ...(await page.evaluate(() => window.__studio.shownSkate())));
+    }
+    return { worst, text: await page.textContent('#skate') };
+  };
+  const before = await shown(false);
+  await page.screenshot({ path: path.join(shots, 'mocap-skate.png') });
+  const after = await shown(true);
+  await page.screenshot({ path: path.join(shots, 'mocap-fixed.png') });
+  console.log(`mocap page, CMU 01_01 on RiggedFigure: live skate up to ${before.worst.toFixed(4)} m before, ${after.worst.toFixed(5)} m after; panel "${before.text}" / "${after.text}"`);
+  assert.ok(before.worst > 0.005, `the retargeted capture skates (${before.worst} m shown)`);
+  assert.ok(after.worst < 0.2 * before.worst, `foot-skate removal lowers the skate shown (${after.worst} against ${before.worst} m)`);
+  assert.match(after.text, /was/, 'the panel shows the skate before and after');
+  // The bone map table lists the 22 bones, each side mapped.
+  const rows = await page.$$eval('#bone-map tr', (r) => r.length);
+  assert.equal(rows, 23);
+  assert.deepEqual(problems, []);
+  await page.close();
+});
+
+test('the mocap page walks Kinema\'s procedural walk on CesiumMan with a guessed bone map, its exports downloadable', async () => {
+  const { page, problems } = await open('mocap.html?model=CesiumMan&autoplay=0');
+  await page.waitForFunction(() => window.__studio.loaded().motion && window.__studio.loaded().meshes > 0, null, { timeout: 30000 });
+  const info = await page.evaluate(async () => {
+    const s = window.__studio;
+    s.state.time = 1.3;
+    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    return { loaded: s.loaded(), bones: s.studio.bonesRetargeted(), error: document.getElementById('error').textContent, skate: s.studio.skateBefore() };
+  });
+  assert.equal(info.loaded.character, 'CesiumMan');
+  assert.equal(info.error, '');
+  assert.ok(info.bones >= 17, `${info.bones} bones retargeted onto CesiumMan`);
+  // The export buttons download a .glb and a .bvh.
+  for (const [label, name] of [['character + motion (.glb)', /CesiumMan-retargeted\.glb$/], ['motion (.bvh)', /CesiumMan-retargeted\.bvh$/]]) {
+    const [download] = await Promise.all([page.waitForEvent('download'), page.getByText(label, { exact: true }).click()]);
+    assert.match(download.suggestedFilename(), name);
+    const size = fs.statSync(await download.path()).size;
+    assert.ok(size > 1000, `${download.suggestedFilename()} holds ${size} bytes`);
+  }
+  await page.screenshot({ path: path.join(shots, 'mocap-cesium.png') });
+  assert.deepEqual(problems, []);
+  await page.close();
+});

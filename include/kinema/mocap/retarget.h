@@ -55,6 +55,9 @@ class Retargeter {
 
   /// The ratio of the target's hip height to the source's (both above their feet at rest).
   [[nodiscard]] float scale() const noexcept { return scale_; }
+  /// The skeletons it was built for (which must outlive it).
+  [[nodiscard]] const skeleton::Skeleton& source() const noexcept { return *source_; }
+  [[nodiscard]] const skeleton::Skeleton& target() const noexcept { return *target_; }
   /// The bones both maps have.
   [[nodiscard]] std::span<const HumanBone> bones() const noexcept { return bones_; }
 
