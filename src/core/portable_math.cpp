@@ -3,6 +3,7 @@
 #include "kinema/core/portable_math.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 
@@ -63,14 +64,25 @@ double cos_d(double x) {
   }
 }
 
+// The series' coefficients (-1)^n / (2n + 1), n = 1 to 12.
+constexpr std::array<double, 13> kAtanSeries = [] {
+  std::array<double, 13> c{};
+  for (int n = 1; n <= 12; ++n) c[static_cast<std::size_t>(n)] = (n % 2 == 0 ? 1.0 : -1.0) / (2.0 * n + 1.0);
+  return c;
+}();
+
 // atan of z in [0, 1]: halved twice by atan(u) = 2 atan(u / (1 + sqrt(1 + u^2))), so that the
-// series runs on |u| < 0.2 (terms below 1e-18 after u^25).
+// series runs on |u| < 0.2 (terms below 1e-18 after u^25). Below 2^-12 the series' first three
+// terms are exact to double precision (the next is under 2^-74 of z), without the halvings: the
+// angles IK measures against its goals are there.
 double atan_unit(double z) {
-  double u = z / (1.0 + std::sqrt(1.0 + z * z));
+  const double z2 = z * z;
+  if (z < 0x1p-12) return z + z * z2 * (kAtanSeries[1] + z2 * kAtanSeries[2]);
+  double u = z / (1.0 + std::sqrt(1.0 + z2));
   u = u / (1.0 + std::sqrt(1.0 + u * u));
   const double u2 = u * u;
   double s = 0.0;
-  for (int n = 12; n >= 1; --n) s = (n % 2 == 0 ? 1.0 : -1.0) / (2.0 * n + 1.0) + u2 * s;
+  for (int n = 12; n >= 1; --n) s = kAtanSeries[static_cast<std::size_t>(n)] + u2 * s;
   return 4.0 * (u + u * u2 * s);
 }
 

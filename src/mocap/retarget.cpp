@@ -131,6 +131,15 @@ Result<Retargeter> Retargeter::build(const skeleton::Skeleton& source, const Bon
     }
   }
   r.source_world_.resize(source.joint_count());
+  // The source joints whose world rotations retarget() reads: the mapped ones (the limbs' among
+  // them) and their ancestors, in skeleton order (parents first); not the fingers, End Sites, ...
+  std::vector<char> needed(source.joint_count(), 0);
+  for (const int j : r.source_joint_) {
+    for (int a = j; a >= 0 && needed[static_cast<std::size_t>(a)] == 0; a = source.parents()[static_cast<std::size_t>(a)]) needed[static_cast<std::size_t>(a)] = 1;
+  }
+  for (std::size_t j = 0; j < needed.size(); ++j) {
+    if (needed[j] != 0) r.source_needed_.push_back(static_cast<int>(j));
+  }
   r.target_world_.resize(target.joint_count());
   r.target_model_.resize(target.joint_count());
   return r;
@@ -139,8 +148,10 @@ Result<Retargeter> Retargeter::build(const skeleton::Skeleton& source, const Bon
 void Retargeter::retarget(const skeleton::Pose& source_pose, skeleton::Pose& out) const {
   const skeleton::Skeleton& s = *source_;
   const skeleton::Skeleton& t = *target_;
-  // The source's world rotations (products along the chain: capture skeletons have no scale).
-  for (std::size_t j = 0; j < s.joint_count(); ++j) {
+  // The source's world rotations (products along the chain: capture skeletons have no scale), of
+  // the joints that are read.
+  for (const int i : source_needed_) {
+    const auto j = static_cast<std::size_t>(i);
     const int p = s.parents()[j];
     source_world_[j] = p < 0 ? source_pose.rotation[j] : source_world_[static_cast<std::size_t>(p)] * source_pose.rotation[j];
   }
@@ -159,7 +170,7 @@ void Retargeter::retarget(const skeleton::Pose& source_pose, skeleton::Pose& out
     }
     const auto k = static_cast<std::size_t>(b);
     target_world_[j] = glm::normalize(source_world_[static_cast<std::size_t>(source_joint_[k])] * correction_[k]);
-    out.rotation[j] = glm::normalize(glm::conjugate(parent) * target_world_[j]);
+    out.rotation[j] = glm::conjugate(parent) * target_world_[j];  // unit to rounding: both are
   }
   // The hips: the source's height (and path) above the ground, scaled. The source hips' model
   // position is its chain's translations, each turned by its parent's world rotation.

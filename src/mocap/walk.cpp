@@ -11,6 +11,7 @@
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "kinema/core/portable_math.h"
 #include "kinema/mocap/cleanup.h"
 #include "kinema/skeleton/ik.h"
 #include "kinema/skeleton/ik_two_bone.h"
@@ -79,7 +80,10 @@ Result<skeleton::Skeleton> walker() {
   return skeleton::Skeleton::build(raw);
 }
 
-glm::quat about(const glm::vec3& axis, double radians) { return glm::angleAxis(static_cast<float>(radians), axis); }
+// Portable trigonometry throughout: the walk is the same bits natively and in wasm.
+glm::quat about(const glm::vec3& axis, double radians) { return portable::angle_axis(static_cast<float>(radians), axis); }
+double sine(double x) { return portable::sin(static_cast<float>(x)); }
+double cosine(double x) { return portable::cos(static_cast<float>(x)); }
 
 // Where foot f is in its cycle at time t: the cycle's index and the phase in [0, 1) (0: touch-down).
 struct FootPhase {
@@ -108,9 +112,9 @@ FootGoal foot_goal(const WalkSettings& s, int foot, double t) {
   if (p.phase >= s.duty) {
     const double u = (p.phase - s.duty) / (1.0 - s.duty);  // through the swing, 0 to 1
     const double tau = 2.0 * glm::pi<double>();
-    z += stride * (u - std::sin(tau * u) / tau);
-    y += s.step_height * 0.5 * (1.0 - std::cos(tau * u));
-    pitch = 0.35 * std::sin(tau * u);  // heel up after lift-off, toes up before touch-down
+    z += stride * (u - sine(tau * u) / tau);
+    y += s.step_height * 0.5 * (1.0 - cosine(tau * u));
+    pitch = 0.35 * sine(tau * u);  // heel up after lift-off, toes up before touch-down
   }
   const float x = foot == 0 ? kHipWidth + 0.01F : -kHipWidth - 0.01F;
   return {glm::vec3(x, static_cast<float>(y), static_cast<float>(z)), pitch};
@@ -168,11 +172,11 @@ Result<MotionCapture> procedural_walk(const WalkSettings& s) {
     // The hips: lowest in double support (just after each touch-down), over the stance foot, turned
     // forward on the swinging leg's side.
     const double double_support = 0.5 * (s.duty - 0.5);
-    const double sway = 0.02 * std::sin(gait - tau * double_support);
-    const double height = mean - kBob * std::cos(2.0 * (gait - tau * double_support));
+    const double sway = 0.02 * sine(gait - tau * double_support);
+    const double height = mean - kBob * cosine(2.0 * (gait - tau * double_support));
     const auto h = static_cast<std::size_t>(hips);
     pose.translation[h] = glm::vec3(static_cast<float>(sway), static_cast<float>(height), static_cast<float>(s.speed * t));
-    const double yaw = -0.08 * std::cos(gait);  // the left hip forward at the left touch-down
+    const double yaw = -0.08 * cosine(gait);  // the left hip forward at the left touch-down
     pose.rotation[h] = about(y, yaw);
     pose.rotation[static_cast<std::size_t>(lower_back)] = about(y, -0.5 * yaw) * about(x, 0.06);
     pose.rotation[static_cast<std::size_t>(spine1)] = about(y, -0.7 * yaw);
@@ -180,9 +184,9 @@ Result<MotionCapture> procedural_walk(const WalkSettings& s) {
     // The arms down at the sides, swinging against the legs (the left arm back as the left foot lands).
     for (int side = 0; side < 2; ++side) {
       const double down = side == 0 ? -1.4 : 1.4;
-      const double swing = (side == 0 ? 0.3 : -0.3) * std::cos(gait);
+      const double swing = (side == 0 ? 0.3 : -0.3) * cosine(gait);
       const glm::quat arm = about(x, swing) * about(z, down);
-      const glm::quat forearm = about(x, swing - 0.3 - 0.1 * std::sin(gait + (side == 0 ? 0.0 : 0.5 * tau))) * about(z, down);
+      const glm::quat forearm = about(x, swing - 0.3 - 0.1 * sine(gait + (side == 0 ? 0.0 : 0.5 * tau))) * about(z, down);
       pose.rotation[static_cast<std::size_t>(arms[side][0])] = arm;
       pose.rotation[static_cast<std::size_t>(arms[side][1])] = glm::inverse(arm) * forearm;
     }

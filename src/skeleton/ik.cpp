@@ -96,9 +96,15 @@ void measure(std::span<const IkEffector> effectors, std::span<const glm::mat4> m
 
 void measure(const IkChain& chain, const IkGoal& goal, std::span<const glm::mat4> model, const IkSettings& settings,
              IkResult& result) noexcept {
+  const glm::quat rotation = goal.orientation ? model_rotation(model, chain.joints.back()) : glm::quat(1.0F, 0.0F, 0.0F, 0.0F);
+  measure(chain, goal, model, rotation, settings, result);
+}
+
+void measure(const IkChain& chain, const IkGoal& goal, std::span<const glm::mat4> model, const glm::quat& effector_rotation,
+             const IkSettings& settings, IkResult& result) noexcept {
   const auto e = static_cast<std::size_t>(chain.joints.back());
   result.error = glm::length(glm::vec3(model[e][3]) - goal.position);
-  result.angular_error = goal.orientation ? angle_between(model_rotation(model, chain.joints.back()), *goal.orientation) : 0.0F;
+  result.angular_error = goal.orientation ? angle_between(effector_rotation, *goal.orientation) : 0.0F;
   result.reached = result.error <= settings.tolerance && result.angular_error <= settings.angular_tolerance;
 }
 

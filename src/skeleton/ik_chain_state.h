@@ -38,11 +38,13 @@ class ChainState {
     // One decomposition (the chain's parent); the chain's rotations are products of its locals.
     const int parent = skeleton.parents()[static_cast<std::size_t>(chain.joints[0])];
     parent_ = parent < 0 ? glm::quat(1.0F, 0.0F, 0.0F, 0.0F) : model_rotation(model, parent);
+    // The locals normalised first, each on its own (their square roots overlap), so that the chain of
+    // products from joint to joint waits on no square root.
+    for (std::size_t i = 0; i < n_; ++i) local_[i] = glm::normalize(pose.rotation[static_cast<std::size_t>(chain.joints[i])]);
     for (std::size_t i = 0; i < n_; ++i) {
       const auto j = static_cast<std::size_t>(chain.joints[i]);
       p_[i] = glm::vec3(model[j][3]);
-      local_[i] = pose.rotation[j];
-      r_[i] = glm::normalize(parent_rotation(i) * local_[i]);
+      r_[i] = parent_rotation(i) * local_[i];
       if (i > 0) o_[i] = glm::conjugate(r_[i - 1]) * (p_[i] - p_[i - 1]);
     }
   }
@@ -68,6 +70,15 @@ class ChainState {
   /// and moves the joints after it.
   void turn_free(std::size_t i, const glm::quat& turn) noexcept {
     r_[i] = glm::normalize(turn * r_[i]);
+    local_[i] = glm::conjugate(parent_rotation(i)) * r_[i];
+    follow(i);
+  }
+
+  /// turn_free() without renormalising joint i's rotation: for a solver that turns each joint only
+  /// once or twice (two-bone), where the norm drifts by rounding alone and store() normalises the
+  /// local rotations it writes; an iterative solver's thousands of turns need turn_free().
+  void turn_free_once(std::size_t i, const glm::quat& turn) noexcept {
+    r_[i] = turn * r_[i];
     local_[i] = glm::conjugate(parent_rotation(i)) * r_[i];
     follow(i);
   }
@@ -114,6 +125,14 @@ class ChainState {
 
   /// The local rotation turning joint i by `turn` would give it (stiffness and limit applied).
   [[nodiscard]] glm::quat local_after(std::size_t i, const glm::quat& turn) const noexcept;
+
+  /// Gives the last joint the model rotation `goal`, as near as its limit and stiffness allow (what
+  /// orient_effector does), from the chain's own rotations: no matrix decomposed, and store() then
+  /// brings the subtree up to date once.
+  void orient_end(const glm::quat& goal) noexcept {
+    const std::size_t e = n_ - 1;
+    set_local(e, local_after(e, glm::normalize(goal * glm::conjugate(r_[e]))));
+  }
 
   /// Sets joint i's local rotation without moving the joints after it (follow() does).
   void set_local(std::size_t i, const glm::quat& local) noexcept {

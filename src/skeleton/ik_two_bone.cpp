@@ -64,22 +64,27 @@ IkResult solve_two_bone(const Skeleton& skeleton, const IkChain& chain, const Ik
   const double hc = std::sqrt(0.5 * (1.0 + cos_d));
   const double hs = cos_d > 0.0 ? sin_d / (2.0 * hc) : std::sqrt(0.5 * (1.0 - cos_d)) * (sin_d < 0.0 ? -1.0 : 1.0);
   const auto half_cos = static_cast<float>(hc), half_sin = static_cast<float>(hs);
-  c.turn_free(1, glm::quat(half_cos, axis.x * half_sin, axis.y * half_sin, axis.z * half_sin));
+  c.turn_free_once(1, glm::quat(half_cos, axis.x * half_sin, axis.y * half_sin, axis.z * half_sin));
   if (distance > 0.0F) {
-    // 2. The start joint points the end at the target.
-    c.turn_free(0, rotation_between(c.position(2) - ps, to_target));
-    // 3. About the start-target axis: the middle joint into the pole's half plane, then the twist.
+    // 2. The start joint points the end at the target, and 3. turns about the start-target axis so
+    //    that the middle joint goes into the pole's half plane, then by the twist: one turn, the
+    //    middle joint's place after the first found by turning it alone.
+    const glm::quat aim = rotation_between(c.position(2) - ps, to_target);
     const glm::vec3 n = to_target / distance;
-    const glm::vec3 pm = c.position(1) - ps;
+    const glm::vec3 pm = aim * (c.position(1) - ps);
     const glm::vec3 mid_off = pm - glm::dot(pm, n) * n;
     const glm::vec3 pole_off = settings.pole - glm::dot(settings.pole, n) * n;
     glm::quat spin(1.0F, 0.0F, 0.0F, 0.0F);
     if (glm::dot(mid_off, mid_off) > 1e-12F && glm::dot(pole_off, pole_off) > 1e-12F) spin = turn_about(mid_off, pole_off, n);
     if (settings.twist != 0.0F) spin = portable::angle_axis(settings.twist, n) * spin;
-    c.turn_free(0, spin);
+    c.turn_free_once(0, spin * aim);
     // The turn about the axis moves the end by float rounding only: aim once more (a correction of
-    // about 1e-7 rad) so that reachable targets are met to 1e-6 m.
-    c.turn_free(0, rotation_between(c.position(2) - ps, to_target));
+    // about 1e-7 rad) where that leaves it off the line to the target by more than a quarter of the
+    // tolerance, so that reachable targets are met to it.
+    const glm::vec3 end = c.position(2) - ps;
+    if (glm::dot(glm::cross(end, n), glm::cross(end, n)) > 0.0625F * settings.tolerance * settings.tolerance) {
+      c.turn_free_once(0, rotation_between(end, to_target));
+    }
   }
   // Stiffness keeps part of each joint's old rotation; limits clamp what is left.
   if (!chain.limits.empty()) {
@@ -92,12 +97,14 @@ IkResult solve_two_bone(const Skeleton& skeleton, const IkChain& chain, const Ik
       c.follow(k);
     }
   }
+  // The end joint's orientation from the chain's rotations (orient_effector would decompose the
+  // matrices the store makes, and make its subtree's again).
+  if (goal.orientation) c.orient_end(*goal.orientation);
   c.store(pose, model);
-  orient_effector(skeleton, chain, goal, pose, model);
   IkSettings measured;
   measured.tolerance = settings.tolerance;
   measured.angular_tolerance = settings.angular_tolerance;
-  measure(chain, goal, model, measured, r);
+  measure(chain, goal, model, c.rotation(2), measured, r);
   return r;
 }
 

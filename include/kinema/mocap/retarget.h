@@ -67,6 +67,7 @@ class Retargeter {
   RetargetOptions options_;
   std::vector<HumanBone> bones_;
   std::vector<int> source_joint_;           // per bone in bones_
+  std::vector<int> source_needed_;          // the source joints whose world rotations are read, parents first
   std::vector<int> target_joint_;
   std::vector<glm::quat> correction_;       // per bone: inverse(source rest world) * inverse(alignment) * target rest world, see retarget.cpp
   std::vector<int> bone_of_target_;         // per target joint: index into bones_, or -1

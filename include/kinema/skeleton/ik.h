@@ -110,6 +110,10 @@ void orient_effector(const Skeleton& skeleton, const IkChain& chain, const IkGoa
 /// reached.
 void measure(const IkChain& chain, const IkGoal& goal, std::span<const glm::mat4> model, const IkSettings& settings,
              IkResult& result) noexcept;
+/// The same with the effector's model rotation given (a solver that knows it need not decompose
+/// its matrix).
+void measure(const IkChain& chain, const IkGoal& goal, std::span<const glm::mat4> model, const glm::quat& effector_rotation,
+             const IkSettings& settings, IkResult& result) noexcept;
 
 /// The best pose an iterative solver has seen, where limits keep its iterations from improving every
 /// time: the local rotations of its joints at the lowest error offered, and how many offers have
