@@ -82,7 +82,7 @@ else
   failed=$((failed + 1))
 fi
 took
-node_suite "binding tests (node)" tests/bindings.test.mjs tests/anim-bindings.test.mjs tests/skeleton-bindings.test.mjs tests/mocap-bindings.test.mjs tests/mocap-peers.test.mjs
+node_suite "binding tests (node)" tests/bindings.test.mjs tests/anim-bindings.test.mjs tests/skeleton-bindings.test.mjs tests/mocap-bindings.test.mjs tests/mocap-peers.test.mjs tests/morph-bindings.test.mjs
 node_suite "browser tests (headless Chromium)" tests/browser.test.mjs
 rm -f "$log"
 

@@ -103,3 +103,8 @@ kinema_add_test_suite(kinema_mocap_tests
   SOURCES mocap/bvh_test.cpp mocap/cleanup_test.cpp mocap/retarget_test.cpp mocap/walk_test.cpp
   DEPENDS kinema::mocap)
 target_compile_definitions(kinema_mocap_tests PRIVATE KINEMA_SHARED_DATA_DIR="${KINEMA_SHARED_DATA_DIR}" KINEMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+kinema_add_test_suite(kinema_morph_tests
+  SOURCES morph/blend_shapes_test.cpp
+  DEPENDS kinema::morph)
+target_compile_definitions(kinema_morph_tests PRIVATE KINEMA_SHARED_DATA_DIR="${KINEMA_SHARED_DATA_DIR}" KINEMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

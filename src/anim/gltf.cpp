@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -76,7 +77,6 @@ Result<AccessorBytes> accessor_bytes(const Model& m, int index, int want_type, c
   }
   const tinygltf::Accessor& a = m.accessors[static_cast<std::size_t>(index)];
   if (a.type != want_type) return fail(where + ": expected type " + type_name(want_type) + ", found " + type_name(a.type));
-  if (a.sparse.isSparse) return fail(where + ": sparse accessors are not supported here");
   AccessorBytes out;
   out.components = type_components(a.type);
   out.component_size = component_size(a.componentType);
@@ -115,8 +115,49 @@ Result<AccessorBytes> accessor_bytes(const Model& m, int index, int want_type, c
   return out;
 }
 
-// Reads an accessor as doubles; normalised integers are decoded as glTF 2.0 section 3.11 says
+// One component at p, as a double; normalised integers decoded as glTF 2.0 section 3.11 says
 // (signed: max(c / (2^(n-1) - 1), -1)).
+double decode_component(const unsigned char* p, int component_type) {
+  switch (component_type) {
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+      float f;
+      std::memcpy(&f, p, 4);
+      return f;
+    }
+    case TINYGLTF_COMPONENT_TYPE_BYTE: return std::max(static_cast<std::int8_t>(*p) / 127.0, -1.0);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return *p / 255.0;
+    case TINYGLTF_COMPONENT_TYPE_SHORT: {
+      std::int16_t v;
+      std::memcpy(&v, p, 2);
+      return std::max(v / 32767.0, -1.0);
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+      std::uint16_t v;
+      std::memcpy(&v, p, 2);
+      return v / 65535.0;
+    }
+    default: return 0.0;
+  }
+}
+
+// `bytes` bytes at `offset` of buffer view `view`: checked against the view and its buffer (a
+// sparse accessor's indices and values are tightly packed).
+Result<const unsigned char*> view_bytes(const Model& m, int view, std::size_t offset, std::size_t bytes, const std::string& where) {
+  if (view < 0 || view >= static_cast<int>(m.bufferViews.size())) return fail(where + ": bufferView " + std::to_string(view) + " does not exist");
+  const tinygltf::BufferView& v = m.bufferViews[static_cast<std::size_t>(view)];
+  if (v.buffer < 0 || v.buffer >= static_cast<int>(m.buffers.size())) {
+    return fail(where + ": bufferView " + std::to_string(view) + " names buffer " + std::to_string(v.buffer) + ", which does not exist");
+  }
+  const std::vector<unsigned char>& data = m.buffers[static_cast<std::size_t>(v.buffer)].data;
+  if (v.byteOffset > data.size() || v.byteLength > data.size() - v.byteOffset || offset > v.byteLength || bytes > v.byteLength - offset) {
+    return fail(where + ": needs " + std::to_string(bytes) + " bytes at " + std::to_string(offset) + " of bufferView " + std::to_string(view) +
+                ", which has " + std::to_string(v.byteLength) + " (in a buffer of " + std::to_string(data.size()) + ")");
+  }
+  return data.data() + v.byteOffset + offset;
+}
+
+// Reads an accessor as doubles (normalised integers decoded), sparse ones included: the base
+// values (zeros without a buffer view), then each sparse index's element replaced by its value.
 Result<std::vector<double>> read_accessor(const Model& m, int index, int want_type, bool allow_normalized) {
   const std::string where = "accessor " + std::to_string(index);
   auto bytes = accessor_bytes(m, index, want_type, [&](int type, bool normalized) {
@@ -130,37 +171,63 @@ Result<std::vector<double>> read_accessor(const Model& m, int index, int want_ty
   const int comps = a.components;
   const int csize = a.component_size;
   std::vector<double> out(a.count * static_cast<std::size_t>(comps), 0.0);
-  if (a.base == nullptr) return out;  // glTF: no buffer view means zeros
-  for (std::size_t i = 0; i < a.count; ++i) {
+  const auto check = [&](double v, std::size_t i, int c, const char* part) -> Status {
+    if (std::isfinite(v)) return {};
+    return fail(where + ": " + part + "element " + std::to_string(i) + " component " + std::to_string(c) + " is not a finite number");
+  };
+  if (a.base != nullptr) {
+    for (std::size_t i = 0; i < a.count; ++i) {
+      for (int c = 0; c < comps; ++c) {
+        const double v = decode_component(a.base + i * a.stride + static_cast<std::size_t>(c * csize), a.component_type);
+        if (auto ok = check(v, i, c, ""); !ok) return tl::unexpected(ok.error());
+        out[i * static_cast<std::size_t>(comps) + static_cast<std::size_t>(c)] = v;
+      }
+    }
+  }
+  const tinygltf::Accessor& src = m.accessors[static_cast<std::size_t>(index)];
+  if (!src.sparse.isSparse) return out;
+  // Sparse: count indices (unsigned byte, short or int, strictly increasing, below count), then as
+  // many values of the accessor's own type, both tightly packed.
+  const auto& sp = src.sparse;
+  const std::string swhere = where + ": sparse";
+  if (sp.count < 1 || static_cast<std::size_t>(sp.count) > a.count) {
+    return fail(swhere + ".count: " + std::to_string(sp.count) + " is not from 1 to the accessor's count " + std::to_string(a.count));
+  }
+  const int isize = component_size(sp.indices.componentType);
+  if (sp.indices.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && sp.indices.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+      sp.indices.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) {
+    return fail(swhere + ".indices.componentType: expected unsigned byte, short or int, found " + std::to_string(sp.indices.componentType));
+  }
+  const auto n = static_cast<std::size_t>(sp.count);
+  const std::size_t element = static_cast<std::size_t>(comps * csize);
+  auto indices = view_bytes(m, sp.indices.bufferView, static_cast<std::size_t>(std::max(0, sp.indices.byteOffset)), n * static_cast<std::size_t>(isize),
+                            swhere + ".indices");
+  if (!indices) return tl::unexpected(indices.error());
+  auto values = view_bytes(m, sp.values.bufferView, static_cast<std::size_t>(std::max(0, sp.values.byteOffset)), n * element, swhere + ".values");
+  if (!values) return tl::unexpected(values.error());
+  std::size_t previous = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const unsigned char* p = *indices + k * static_cast<std::size_t>(isize);
+    std::size_t i = 0;
+    if (isize == 1) {
+      i = *p;
+    } else if (isize == 2) {
+      std::uint16_t v;
+      std::memcpy(&v, p, 2);
+      i = v;
+    } else {
+      std::uint32_t v;
+      std::memcpy(&v, p, 4);
+      i = v;
+    }
+    if (i >= a.count || (k > 0 && i <= previous)) {
+      return fail(swhere + ".indices: index " + std::to_string(k) + " is " + std::to_string(i) +
+                  (i >= a.count ? ", past the accessor's " + std::to_string(a.count) + " elements" : ", not above the one before (glTF requires strictly increasing indices)"));
+    }
+    previous = i;
     for (int c = 0; c < comps; ++c) {
-      const unsigned char* p = a.base + i * a.stride + static_cast<std::size_t>(c * csize);
-      double v = 0.0;
-      switch (a.component_type) {
-        case TINYGLTF_COMPONENT_TYPE_FLOAT: {
-          float f;
-          std::memcpy(&f, p, 4);
-          v = f;
-          break;
-        }
-        case TINYGLTF_COMPONENT_TYPE_BYTE: v = std::max(static_cast<std::int8_t>(*p) / 127.0, -1.0); break;
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: v = *p / 255.0; break;
-        case TINYGLTF_COMPONENT_TYPE_SHORT: {
-          std::int16_t s;
-          std::memcpy(&s, p, 2);
-          v = std::max(s / 32767.0, -1.0);
-          break;
-        }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-          std::uint16_t s;
-          std::memcpy(&s, p, 2);
-          v = s / 65535.0;
-          break;
-        }
-        default: break;
-      }
-      if (!std::isfinite(v)) {
-        return fail(where + ": element " + std::to_string(i) + " component " + std::to_string(c) + " is not a finite number");
-      }
+      const double v = decode_component(*values + k * element + static_cast<std::size_t>(c * csize), a.component_type);
+      if (auto ok = check(v, k, c, "sparse value "); !ok) return tl::unexpected(ok.error());
       out[i * static_cast<std::size_t>(comps) + static_cast<std::size_t>(c)] = v;
     }
   }
@@ -171,6 +238,9 @@ Result<std::vector<double>> read_accessor(const Model& m, int index, int want_ty
 // and unsigned int where allow_int.
 Result<std::vector<std::uint32_t>> read_unsigned_accessor(const Model& m, int index, int want_type, bool allow_int) {
   const std::string where = "accessor " + std::to_string(index);
+  if (index >= 0 && index < static_cast<int>(m.accessors.size()) && m.accessors[static_cast<std::size_t>(index)].sparse.isSparse) {
+    return fail(where + ": sparse accessors are not supported for indices and joints");
+  }
   auto bytes = accessor_bytes(m, index, want_type, [&](int t, bool normalized) {
     if (!normalized && (t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ||
                         (allow_int && t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))) {
@@ -210,6 +280,31 @@ int morph_target_count(const Model& m, const tinygltf::Node& node) {
     if (!mesh.primitives.empty()) return static_cast<int>(mesh.primitives[0].targets.size());
   }
   return 0;
+}
+
+// A VEC3 accessor with one element per vertex (normals, morph displacements), as floats.
+Result<std::vector<float>> read_vertex_vec3s(const Model& m, int accessor, std::size_t vertices, const std::string& field) {
+  auto values = read_accessor(m, accessor, TINYGLTF_TYPE_VEC3, true);
+  if (!values) return tl::unexpected(values.error().within(field));
+  if (values->size() != 3 * vertices) {
+    return fail(field + ": accessor " + std::to_string(accessor) + " has " + std::to_string(values->size() / 3) + " elements for " +
+                std::to_string(vertices) + " vertices");
+  }
+  return std::vector<float>(values->begin(), values->end());
+}
+
+// A primitive's vertex indices, each checked against the vertex count (none: empty).
+Result<std::vector<std::uint32_t>> read_vertex_indices(const Model& m, const tinygltf::Primitive& prim, std::size_t vertices, const std::string& at) {
+  if (prim.indices < 0) return std::vector<std::uint32_t>();
+  auto indices = read_unsigned_accessor(m, prim.indices, TINYGLTF_TYPE_SCALAR, true);
+  if (!indices) return tl::unexpected(indices.error().within(at + ".indices"));
+  for (std::size_t i = 0; i < indices->size(); ++i) {
+    if ((*indices)[i] >= vertices) {
+      return fail(at + ".indices: accessor " + std::to_string(prim.indices) + " element " + std::to_string(i) + " is vertex " +
+                  std::to_string((*indices)[i]) + " of " + std::to_string(vertices));
+    }
+  }
+  return indices;
 }
 
 // Skins and the mesh primitives of skinned nodes, as the file has them: what they mean (joint
@@ -275,13 +370,9 @@ Status convert_skins(const Model& m, GltfAnimations& out) {
       out_prim.positions.assign(positions->begin(), positions->end());
       const std::size_t vertices = positions->size() / 3;
       if (const int normal = attribute("NORMAL"); normal >= 0) {
-        auto normals = read_accessor(m, normal, TINYGLTF_TYPE_VEC3, false);
-        if (!normals) return tl::unexpected(normals.error().within(at + ".attributes.NORMAL"));
-        if (normals->size() != 3 * vertices) {
-          return fail(at + ".attributes.NORMAL: accessor " + std::to_string(normal) + " has " + std::to_string(normals->size() / 3) +
-                      " elements for " + std::to_string(vertices) + " vertices");
-        }
-        out_prim.normals.assign(normals->begin(), normals->end());
+        auto normals = read_vertex_vec3s(m, normal, vertices, at + ".attributes.NORMAL");
+        if (!normals) return tl::unexpected(normals.error());
+        out_prim.normals = std::move(*normals);
       }
       for (int set = 0;; ++set) {
         const std::string jn = "JOINTS_" + std::to_string(set), wn = "WEIGHTS_" + std::to_string(set);
@@ -303,18 +394,93 @@ Status convert_skins(const Model& m, GltfAnimations& out) {
         out_prim.joints_accessors.push_back(ja);
         out_prim.weights_accessors.push_back(wa);
       }
-      if (prim.indices >= 0) {
-        auto indices = read_unsigned_accessor(m, prim.indices, TINYGLTF_TYPE_SCALAR, true);
-        if (!indices) return tl::unexpected(indices.error().within(at + ".indices"));
-        for (std::size_t i = 0; i < indices->size(); ++i) {
-          if ((*indices)[i] >= vertices) {
-            return fail(at + ".indices: accessor " + std::to_string(prim.indices) + " element " + std::to_string(i) + " is vertex " +
-                        std::to_string((*indices)[i]) + " of " + std::to_string(vertices));
-          }
-        }
-        out_prim.indices = std::move(*indices);
-      }
+      auto indices = read_vertex_indices(m, prim, vertices, at);
+      if (!indices) return tl::unexpected(indices.error());
+      out_prim.indices = std::move(*indices);
       out.skinned_primitives.push_back(std::move(out_prim));
+    }
+  }
+  return {};
+}
+
+// Mesh primitives with morph targets: their vertices, indices and every target's displacements,
+// checked against the vertex count; target names from mesh.extras.targetNames.
+Status convert_morphs(const Model& m, GltfAnimations& out) {
+  for (std::size_t mi = 0; mi < m.meshes.size(); ++mi) {
+    const tinygltf::Mesh& mesh = m.meshes[mi];
+    const std::string mat = "meshes[" + std::to_string(mi) + "]";
+    std::vector<std::string> names;
+    if (mesh.extras.Has("targetNames")) {
+      const tinygltf::Value& list = mesh.extras.Get("targetNames");
+      if (!list.IsArray()) return fail(mat + ".extras.targetNames: expected an array of strings");
+      for (std::size_t k = 0; k < list.ArrayLen(); ++k) {
+        if (!list.Get(static_cast<int>(k)).IsString()) return fail(mat + ".extras.targetNames[" + std::to_string(k) + "]: expected a string");
+        names.push_back(list.Get(static_cast<int>(k)).Get<std::string>());
+      }
+    }
+    for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
+      const tinygltf::Primitive& prim = mesh.primitives[p];
+      if (prim.targets.empty()) continue;
+      const std::string at = mat + ".primitives[" + std::to_string(p) + "]";
+      if (prim.targets.size() != mesh.primitives[0].targets.size()) {
+        return fail(at + ".targets: " + std::to_string(prim.targets.size()) + " targets, where primitive 0 has " +
+                    std::to_string(mesh.primitives[0].targets.size()) + " (glTF requires the same number)");
+      }
+      if (!names.empty() && names.size() != prim.targets.size()) {
+        return fail(mat + ".extras.targetNames: " + std::to_string(names.size()) + " names for " + std::to_string(prim.targets.size()) + " targets");
+      }
+      if (!mesh.weights.empty() && mesh.weights.size() != prim.targets.size()) {
+        return fail(mat + ".weights: " + std::to_string(mesh.weights.size()) + " weights for " + std::to_string(prim.targets.size()) + " targets");
+      }
+      GltfMorphPrimitive out_prim;
+      out_prim.mesh = static_cast<int>(mi);
+      out_prim.primitive = static_cast<int>(p);
+      out_prim.mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
+      out_prim.name = mesh.name;
+      out_prim.target_names = names;
+      out_prim.weights = mesh.weights;
+      const auto attribute = [](const std::map<std::string, int>& attributes, const std::string& name) {
+        auto it = attributes.find(name);
+        return it == attributes.end() ? -1 : it->second;
+      };
+      const int position = attribute(prim.attributes, "POSITION");
+      if (position < 0) return fail(at + ".attributes: a primitive with morph targets needs POSITION");
+      auto positions = read_accessor(m, position, TINYGLTF_TYPE_VEC3, false);
+      if (!positions) return tl::unexpected(positions.error().within(at + ".attributes.POSITION"));
+      out_prim.positions.assign(positions->begin(), positions->end());
+      const std::size_t vertices = positions->size() / 3;
+      const auto vec3s = [&](int accessor, const std::string& field) { return read_vertex_vec3s(m, accessor, vertices, field); };
+      if (const int normal = attribute(prim.attributes, "NORMAL"); normal >= 0) {
+        auto normals = vec3s(normal, at + ".attributes.NORMAL");
+        if (!normals) return tl::unexpected(normals.error());
+        out_prim.normals = std::move(*normals);
+      }
+      bool any_normals = false;
+      for (const auto& target : prim.targets) any_normals = any_normals || attribute(target, "NORMAL") >= 0;
+      for (std::size_t t = 0; t < prim.targets.size(); ++t) {
+        const std::string tat = at + ".targets[" + std::to_string(t) + "]";
+        const int tp = attribute(prim.targets[t], "POSITION"), tn = attribute(prim.targets[t], "NORMAL");
+        std::vector<float> dp(3 * vertices, 0.0F), dn;
+        if (tp >= 0) {
+          auto d = vec3s(tp, tat + ".POSITION");
+          if (!d) return tl::unexpected(d.error());
+          dp = std::move(*d);
+        }
+        if (any_normals) {
+          dn.assign(3 * vertices, 0.0F);
+          if (tn >= 0) {
+            auto d = vec3s(tn, tat + ".NORMAL");
+            if (!d) return tl::unexpected(d.error());
+            dn = std::move(*d);
+          }
+          out_prim.normal_targets.push_back(std::move(dn));
+        }
+        out_prim.position_targets.push_back(std::move(dp));
+      }
+      auto indices = read_vertex_indices(m, prim, vertices, at);
+      if (!indices) return tl::unexpected(indices.error());
+      out_prim.indices = std::move(*indices);
+      out.morph_primitives.push_back(std::move(out_prim));
     }
   }
   return {};
@@ -447,6 +613,7 @@ Result<GltfAnimations> convert(const Model& m) {
     out.clips.push_back(std::move(clip));
   }
   if (auto skins = convert_skins(m, out); !skins) return tl::unexpected(skins.error());
+  if (auto morphs = convert_morphs(m, out); !morphs) return tl::unexpected(morphs.error());
   return out;
 }
 

@@ -128,6 +128,59 @@ TEST(GltfImport, NamesTheAccessorSamplerOrChannelAtFault) {
   EXPECT_EQ(missing.error().message.rfind("/nonexistent/x.gltf: ", 0), 0u);
 }
 
+// Morph targets: AnimatedMorphCube's two targets (POSITION and NORMAL displacements) on its one
+// primitive, and a target made sparse reads as the dense one where its index says.
+TEST(GltfImport, ReadsMorphTargetsDenseAndSparse) {
+  auto cube = read_gltf(kData + "AnimatedMorphCube/AnimatedMorphCube.gltf");
+  ASSERT_TRUE(cube) << cube.error().message;
+  ASSERT_EQ(cube->morph_primitives.size(), 1U);
+  const GltfMorphPrimitive& p = cube->morph_primitives[0];
+  EXPECT_EQ(p.name, "Cube");
+  EXPECT_EQ(p.positions.size(), 3U * 24U);
+  ASSERT_EQ(p.position_targets.size(), 2U);
+  ASSERT_EQ(p.normal_targets.size(), 2U);
+  EXPECT_EQ(p.indices.size(), 36U);
+  EXPECT_EQ(p.weights, (std::vector<double>{0.0, 0.0}));
+  // Target 0's POSITION as a sparse accessor over zeros: one index (the first of the mesh's index
+  // buffer, unsigned shorts) and one value (the first element of the dense displacements).
+  const std::string path = broken_copy("AnimatedMorphCube", "AnimatedMorphCube.gltf", "AnimatedMorphCube.bin", [](nlohmann::json& j) {
+    nlohmann::json& a = j["accessors"][4];
+    a.erase("bufferView");
+    a["sparse"] = {{"count", 1}, {"indices", {{"bufferView", 9}, {"componentType", 5123}}}, {"values", {{"bufferView", 4}}}};
+  });
+  auto sparse = read_gltf(path);
+  ASSERT_TRUE(sparse) << sparse.error().message;
+  const std::vector<float>& t = sparse->morph_primitives[0].position_targets[0];
+  const std::uint32_t first = p.indices[0];
+  for (std::size_t v = 0; v < 24; ++v) {
+    for (int c = 0; c < 3; ++c) {
+      const float want = v == first ? p.position_targets[0][static_cast<std::size_t>(c)] : 0.0F;
+      EXPECT_EQ(t[3 * v + static_cast<std::size_t>(c)], want) << "vertex " << v;
+    }
+  }
+}
+
+TEST(GltfImport, NamesTheMorphTargetAtFault) {
+  const auto error = [](const std::function<void(nlohmann::json&)>& edit) {
+    const std::string path = broken_copy("AnimatedMorphCube", "AnimatedMorphCube.gltf", "AnimatedMorphCube.bin", edit);
+    auto r = read_gltf(path);
+    return r ? std::string("(read)") : r.error().message.substr(path.size() + 2);
+  };
+  EXPECT_EQ(error([](nlohmann::json& j) { j["meshes"][0]["extras"]["targetNames"] = {"thin"}; }),
+            "meshes[0].extras.targetNames: 1 names for 2 targets");
+  EXPECT_EQ(error([](nlohmann::json& j) { j["meshes"][0]["primitives"][0]["targets"][1]["POSITION"] = 10; }).rfind(
+                "meshes[0].primitives[0].targets[1].POSITION: accessor 10: expected type VEC3", 0),
+            0U);
+  const std::string wrong_count = error([](nlohmann::json& j) { j["accessors"][7]["count"] = 12; });
+  EXPECT_EQ(wrong_count, "meshes[0].primitives[0].targets[1].POSITION: accessor 7 has 12 elements for 24 vertices");
+  // Sparse indices must increase: the mesh's own index buffer (0, 1, 2, 0, ...) does not for long.
+  const std::string unsorted = error([](nlohmann::json& j) {
+    j["accessors"][4]["sparse"] = {{"count", 12}, {"indices", {{"bufferView", 9}, {"componentType", 5123}}}, {"values", {{"bufferView", 4}}}};
+  });
+  EXPECT_NE(unsorted.find("accessor 4: sparse.indices: index "), std::string::npos) << unsorted;
+  EXPECT_NE(unsorted.find("not above the one before"), std::string::npos) << unsorted;
+}
+
 TEST(GltfExport, WritesClipsThatReadBackToTheSameSamples) {
   RawClip clip;
   clip.name = "export";

@@ -33,9 +33,9 @@ if(KINEMA_WASM_THREADS)
   return()
 endif()
 
-add_executable(kinema_web anim_bindings.cpp curve_bindings.cpp particles_bindings.cpp fluid_bindings.cpp skeleton_bindings.cpp mocap_bindings.cpp bench_bindings.cpp ${PROJECT_SOURCE_DIR}/tests/tools/curve_sample_hash.cpp)
+add_executable(kinema_web anim_bindings.cpp curve_bindings.cpp particles_bindings.cpp fluid_bindings.cpp skeleton_bindings.cpp mocap_bindings.cpp morph_bindings.cpp bench_bindings.cpp ${PROJECT_SOURCE_DIR}/tests/tools/curve_sample_hash.cpp)
 target_include_directories(kinema_web PRIVATE ${PROJECT_SOURCE_DIR}/tests/tools ${PROJECT_SOURCE_DIR}/bench)
-target_link_libraries(kinema_web PRIVATE kinema::anim kinema::particles kinema::skeleton kinema::mocap kinema::sph kinema::surface)
+target_link_libraries(kinema_web PRIVATE kinema::anim kinema::particles kinema::skeleton kinema::mocap kinema::morph kinema::sph kinema::surface)
 set_target_properties(kinema_web PROPERTIES SUFFIX ".mjs" RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/web)
 target_link_options(kinema_web PRIVATE --bind -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createKinema
                     -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=web,worker,node -sFILESYSTEM=0)

@@ -58,13 +58,33 @@ struct GltfSkinnedPrimitive {
   std::vector<int> weights_accessors;
 };
 
-/// What Kinema takes from a glTF file: the nodes, one clip per animation, the skins and the skinned
-/// mesh primitives.
+/// A mesh primitive with morph targets (blend shapes), as the file has it: the morph module builds
+/// its blend-shape sets from these. Sparse target accessors are expanded.
+struct GltfMorphPrimitive {
+  int mesh = 0;
+  int primitive = 0;  ///< Within the mesh.
+  int mode = 4;       ///< glTF primitive mode (4: triangles).
+  std::string name;   ///< The mesh's name.
+  /// mesh.extras.targetNames (three.js's convention), one per target; empty when the file has none.
+  std::vector<std::string> target_names;
+  std::vector<double> weights;         ///< mesh.weights: the targets' default weights (empty: all 0).
+  std::vector<float> positions;        ///< x, y, z per vertex (the mesh's own space, metres).
+  std::vector<float> normals;          ///< x, y, z per vertex; empty when the primitive has none.
+  std::vector<std::uint32_t> indices;  ///< Vertex indices (checked); empty: none.
+  /// Per target: its POSITION displacement, x, y, z per vertex (zeros where the target has none).
+  std::vector<std::vector<float>> position_targets;
+  /// Per target: its NORMAL displacement, x, y, z per vertex; empty when no target has NORMAL.
+  std::vector<std::vector<float>> normal_targets;
+};
+
+/// What Kinema takes from a glTF file: the nodes, one clip per animation, the skins, the skinned
+/// mesh primitives and the primitives with morph targets.
 struct GltfAnimations {
   std::vector<GltfNode> nodes;
   std::vector<RawClip> clips;
   std::vector<GltfSkin> skins;
   std::vector<GltfSkinnedPrimitive> skinned_primitives;
+  std::vector<GltfMorphPrimitive> morph_primitives;
   std::vector<std::string> warnings;  ///< What was skipped (a channel without a node, say).
 };
 
