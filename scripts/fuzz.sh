@@ -24,11 +24,16 @@ for f in scenes/ik/*.json; do seed 3 "$f"; done
 # BVH: a small capture with every kind of block, and the first 60 kB of the shared CMU walk.
 printf '\x04HIERARCHY\nROOT Hips\n{\n\tOFFSET 0 1 0\n\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n\tJOINT Knee\n\t{\n\t\tOFFSET 0 -0.5 0\n\t\tCHANNELS 1 Xrotation\n\t\tEnd Site\n\t\t{\n\t\t\tOFFSET 0 -0.5 0\n\t\t}\n\t}\n}\nMOTION\nFrames: 2\nFrame Time: .5\n0 0 0 0 0 0 90\n1 2 3 10 20 30 -45\n' >"$corpus/small.bvh.4"
 seed 5 scenes/mocap/riggedfigure.bone-map.json
+# A Live Link Face take: the header and two rows (a subset of the columns).
+printf '\x06Timecode,BlendShapeCount,EyeBlinkLeft,JawOpen,HeadYaw\n19:52:12:02.357,3,0.25,0.5,-0.1\n19:52:12:03.357,3,0.3,0.75,0\n' >"$corpus/take.csv.6"
+# Markers: a CSV with a missing marker, and the same as JSON.
+printf '\x07time,jaw.x,jaw.y,jaw.z,nose.x,nose.y,nose.z\n0,0.01,-0.08,0.09,0,0.02,0.11\n0.04,0.01,-0.081,0.09,,,\n' >"$corpus/markers.csv.7"
+printf '\x08{"format": "kinema-markers", "version": 1, "markers": ["jaw", "nose"], "frames": [{"time": 0, "positions": [[0.01, -0.08, 0.09], null]}]}' >"$corpus/markers.json.8"
 if [ -f ../shared/data/bvh/cmu_01_01.bvh ]; then { printf '\x04'; head -c 60000 ../shared/data/bvh/cmu_01_01.bvh; } >"$corpus/cmu_head.bvh.4"; fi
 shared=../shared/data/gltf
 if [ -d "$shared" ]; then
   # Self-contained .gltf seeds: the small sample files with their buffer inlined as a data URI.
-  for f in "$shared"/AnimatedCube/AnimatedCube.gltf "$shared"/InterpolationTest/InterpolationTest.gltf \
+  for f in "$shared"/AnimatedCube/AnimatedCube.gltf "$shared"/InterpolationTest/InterpolationTest.gltf "$shared"/AnimatedMorphCube/AnimatedMorphCube.gltf \
            "$shared"/SimpleSkin/SimpleSkin.gltf "$shared"/RiggedSimple/RiggedSimple.gltf; do
     dir=$(dirname "$f")
     node -e '

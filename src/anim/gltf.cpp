@@ -86,7 +86,14 @@ Result<AccessorBytes> accessor_bytes(const Model& m, int index, int want_type, c
   if (out.component_size == 0) return fail(where + ": component type " + std::to_string(a.componentType) + " is not a glTF type");
   if (const std::string why = components_ok(a.componentType, a.normalized); !why.empty()) return fail(where + ": " + why);
   if (a.count > 100'000'000) return fail(where + ": count " + std::to_string(a.count) + " is absurd");
-  if (a.bufferView < 0) return out;
+  if (a.bufferView < 0) {
+    // All zeros (a sparse accessor's base, typically): no bytes vouch for the count, so cap it.
+    if (a.count * static_cast<std::size_t>(out.components) > (std::size_t{1} << 24)) {
+      return fail(where + ": " + std::to_string(a.count) + " elements without a bufferView is absurd (at most " +
+                  std::to_string((std::size_t{1} << 24) / static_cast<std::size_t>(out.components)) + ")");
+    }
+    return out;
+  }
   if (a.bufferView >= static_cast<int>(m.bufferViews.size())) {
     return fail(where + ": bufferView " + std::to_string(a.bufferView) + " does not exist");
   }
@@ -457,6 +464,11 @@ Status convert_morphs(const Model& m, GltfAnimations& out) {
       }
       bool any_normals = false;
       for (const auto& target : prim.targets) any_normals = any_normals || attribute(target, "NORMAL") >= 0;
+      // Every target is expanded to a displacement per vertex: refuse what cannot be meant.
+      if (prim.targets.size() * vertices * (any_normals ? 6 : 3) > (std::size_t{1} << 27)) {
+        return fail(at + ".targets: " + std::to_string(prim.targets.size()) + " targets of " + std::to_string(vertices) +
+                    " vertices is absurd (at most 2^27 displacement values)");
+      }
       for (std::size_t t = 0; t < prim.targets.size(); ++t) {
         const std::string tat = at + ".targets[" + std::to_string(t) + "]";
         const int tp = attribute(prim.targets[t], "POSITION"), tn = attribute(prim.targets[t], "NORMAL");

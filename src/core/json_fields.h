@@ -63,7 +63,8 @@ inline Status known(const json& j, const std::string& path, std::initializer_lis
 }
 
 inline Status number(const json& j, const std::string& path, float& out) {
-  if (!j.is_number() || !std::isfinite(j.get<double>())) return wrong(path, "a number", j);
+  // (A double past float's range would become infinite: refused as well.)
+  if (!j.is_number() || !std::isfinite(j.get<double>()) || !std::isfinite(j.get<float>())) return wrong(path, "a number", j);
   out = j.get<float>();
   return {};
 }

@@ -91,7 +91,8 @@ TEST(GltfImport, ReadsSkinnedModelsClipsAndHierarchy) {
 // A copy of a sample file with one thing broken, in a temporary folder (the .bin copied beside it).
 std::string broken_copy(const std::string& model, const std::string& file, const std::string& bin,
                         const std::function<void(nlohmann::json&)>& edit) {
-  const std::string dir = ::testing::TempDir() + "kinema_gltf_" + model;
+  // A folder of the test's own: ctest runs the tests of this file in parallel processes.
+  const std::string dir = ::testing::TempDir() + "kinema_gltf_" + model + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
   std::filesystem::create_directories(dir);
   std::filesystem::copy_file(kData + model + "/" + bin, dir + "/" + bin, std::filesystem::copy_options::overwrite_existing);
   nlohmann::json j = read_json(kData + model + "/" + file);

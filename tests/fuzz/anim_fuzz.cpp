@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: Kinema contributors
 // libFuzzer over the animation file readers: the first byte picks the reader (a Kinema clip in JSON,
-// a glTF file in JSON form, a binary .glb, an IK chain file), the rest is the file. Whatever a reader accepts is also
+// a glTF file in JSON form, a binary .glb, an IK chain file, a BVH capture, a bone map, a Live Link
+// Face CSV, a marker CSV or JSON file), the rest is the file. A glTF file's morph targets are built into blend shapes and
+// evaluated; a CSV that reads is written and must read back the same. Whatever a reader accepts is also
 // built and sampled, so that a file that reads cleanly cannot crash playback either; a glTF file's
 // skins are also built into a character (kinema::skeleton), posed and skinned both ways; an IK chain
 // that reads is solved by every solver, and no solver may leave its limits.
@@ -20,6 +22,9 @@
 #include "kinema/skeleton/pose.h"
 #include "kinema/mocap/bone_map.h"
 #include "kinema/mocap/bvh.h"
+#include "kinema/morph/blend_shapes.h"
+#include "kinema/morph/live_link.h"
+#include "kinema/morph/markers.h"
 
 namespace {
 
@@ -139,13 +144,51 @@ void read_bone_map(std::string_view text) {
   (void)kinema::mocap::guess_bone_map(skeleton);
 }
 
+// A glTF file's morph targets as blend shapes, evaluated with every weight at 0.5 (normals too).
+void morph_all(const kinema::anim::GltfAnimations& file) {
+  for (const auto& primitive : file.morph_primitives) {
+    auto raw = kinema::morph::blend_shapes_from_gltf(primitive, "fuzz.gltf");
+    if (!raw) continue;
+    auto set = kinema::morph::BlendShapeSet::build(*raw);
+    if (!set) continue;
+    std::vector<float> weights(set->shape_count(), 0.5F), positions(3 * set->vertex_count()), normals(positions.size());
+    set->evaluate(weights, positions, normals);
+  }
+}
+
+// A Live Link Face CSV read, written and read again: the same take.
+void read_live_link(std::string_view text) {
+  auto take = kinema::morph::parse_live_link_csv(text, "fuzz.csv");
+  if (!take) return;
+  auto again = kinema::morph::parse_live_link_csv(kinema::morph::live_link_csv_text(*take), "again.csv");
+  if (!again || again->values != take->values || again->timecodes != take->timecodes) __builtin_trap();
+}
+
+// A marker file (CSV or JSON) read, written in both forms and read again: the same track.
+void read_markers(std::string_view text, bool csv) {
+  using namespace kinema::morph;
+  auto track = csv ? parse_marker_csv(text, "fuzz.csv") : parse_marker_json(text, "fuzz.json");
+  if (!track) return;
+  for (const bool as_csv : {true, false}) {
+    auto again = as_csv ? parse_marker_csv(marker_csv_text(*track), "again.csv") : parse_marker_json(marker_json_text(*track), "again.json");
+    if (!again || again->names != track->names || again->times != track->times || again->present != track->present ||
+        again->positions != track->positions) {
+      __builtin_trap();
+    }
+  }
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
-  const std::uint8_t kind = data[0] % 6;
+  const std::uint8_t kind = data[0] % 9;
   std::span<const std::uint8_t> file(data + 1, size - 1);
-  if (kind == 5) {
+  if (kind == 7 || kind == 8) {
+    read_markers(std::string_view(reinterpret_cast<const char*>(file.data()), file.size()), kind == 7);
+  } else if (kind == 6) {
+    read_live_link(std::string_view(reinterpret_cast<const char*>(file.data()), file.size()));
+  } else if (kind == 5) {
     read_bone_map(std::string_view(reinterpret_cast<const char*>(file.data()), file.size()));
   } else if (kind == 4) {
     play_bvh(std::string_view(reinterpret_cast<const char*>(file.data()), file.size()));
@@ -168,6 +211,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       std::vector<double> times = {0.0, 0.5, 1.0};
       (void)kinema::anim::sample_nodes(*gltf, times);
       pose_and_skin(*gltf);
+      morph_all(*gltf);
     }
   }
   return 0;
