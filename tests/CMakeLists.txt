@@ -105,6 +105,6 @@ kinema_add_test_suite(kinema_mocap_tests
 target_compile_definitions(kinema_mocap_tests PRIVATE KINEMA_SHARED_DATA_DIR="${KINEMA_SHARED_DATA_DIR}" KINEMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 kinema_add_test_suite(kinema_morph_tests
-  SOURCES morph/blend_shapes_test.cpp morph/live_link_test.cpp morph/markers_test.cpp
+  SOURCES morph/blend_shapes_test.cpp morph/live_link_test.cpp morph/markers_test.cpp morph/solve_test.cpp
   DEPENDS kinema::morph)
 target_compile_definitions(kinema_morph_tests PRIVATE KINEMA_SHARED_DATA_DIR="${KINEMA_SHARED_DATA_DIR}" KINEMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -316,27 +316,43 @@ void BlendShapeSet::evaluate(std::span<const float> weights, std::span<float> po
 void BlendShapeSet::recompute_normals(std::span<const float> positions, std::span<float> normals, TaskSystem* tasks) const noexcept {
   if (positions.size() < 3 * vertex_count_ || normals.size() < 3 * vertex_count_) return;
   const auto at = [&](std::uint32_t v) { return glm::vec3(positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]); };
-  const auto run = [&](std::size_t begin, std::size_t end) {
+  // Each triangle's cross product once (twice its area, along its normal), then each vertex's sum of
+  // its triangles' in their order. The products live in the calling thread's scratch, which grows to
+  // the largest mesh once and is kept.
+  thread_local std::vector<glm::vec3> faces;
+  const std::size_t triangle_count = triangles_.size() / 3;
+  if (faces.size() < triangle_count) faces.resize(triangle_count);
+  glm::vec3* face = faces.data();
+  const auto cross = [&](std::size_t begin, std::size_t end) {
+    for (std::size_t t = begin; t < end; ++t) {
+      const std::uint32_t* v = triangles_.data() + 3 * t;
+      const glm::vec3 a = at(v[0]);
+      face[t] = glm::cross(at(v[1]) - a, at(v[2]) - a);
+    }
+  };
+  const auto sum = [&](std::size_t begin, std::size_t end) {
     for (std::size_t v = begin; v < end; ++v) {
-      glm::vec3 sum(0.0F);
-      for (std::uint32_t k = vertex_triangle_begin_[v]; k < vertex_triangle_begin_[v + 1]; ++k) {
-        const std::uint32_t* t = triangles_.data() + 3 * static_cast<std::size_t>(vertex_triangles_[k]);
-        const glm::vec3 a = at(t[0]);
-        sum += glm::cross(at(t[1]) - a, at(t[2]) - a);  // twice the area, along the normal
-      }
-      const float len = glm::length(sum);
-      glm::vec3 n = len > 0.0F ? sum / len : glm::vec3(0.0F, 0.0F, 1.0F);
+      glm::vec3 total(0.0F);
+      for (std::uint32_t k = vertex_triangle_begin_[v]; k < vertex_triangle_begin_[v + 1]; ++k) total += face[vertex_triangles_[k]];
+      const float len = glm::length(total);
+      glm::vec3 n = len > 0.0F ? total / len : glm::vec3(0.0F, 0.0F, 1.0F);
       if (!(len > 0.0F) && !neutral_normals_.empty()) n = glm::vec3(neutral_normals_[3 * v], neutral_normals_[3 * v + 1], neutral_normals_[3 * v + 2]);
       normals[3 * v] = n.x;
       normals[3 * v + 1] = n.y;
       normals[3 * v + 2] = n.z;
     }
   };
-  constexpr std::size_t kGrain = 1024;
-  if (tasks != nullptr && tasks->thread_count() > 1 && vertex_count_ > kGrain) {
-    tasks->parallel_for(vertex_count_, kGrain, run);
+  constexpr std::size_t kGrain = 2048;
+  const bool threads = tasks != nullptr && tasks->thread_count() > 1;
+  if (threads && triangle_count > kGrain) {
+    tasks->parallel_for(triangle_count, kGrain, cross);
   } else {
-    run(0, vertex_count_);
+    cross(0, triangle_count);
+  }
+  if (threads && vertex_count_ > kGrain) {
+    tasks->parallel_for(vertex_count_, kGrain, sum);
+  } else {
+    sum(0, vertex_count_);
   }
 }
 
