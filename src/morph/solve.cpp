@@ -262,6 +262,13 @@ Result<FaceSolver> FaceSolver::build(const BlendShapeSet& shapes, const Landmark
     const auto at = landmark_positions(shapes, landmarks, w);
     for (std::size_t i = 0; i < m; ++i) out.displacement_[i * n + j] = at[i] - out.neutral_[i];
   }
+  out.gram_.assign(n * n, 0.0);
+  for (std::size_t i = 0; i < m; ++i) {
+    const glm::vec3* row = out.displacement_.data() + i * n;
+    for (std::size_t j = 0; j < n; ++j) {
+      for (std::size_t k = 0; k < n; ++k) out.gram_[j * n + k] += glm::dot(glm::dvec3(row[j]), glm::dvec3(row[k]));
+    }
+  }
   return out;
 }
 
@@ -377,6 +384,17 @@ Result<FrameSolve> FaceSolver::solve_frame(std::span<const glm::vec3> markers, s
   //   B_i w - [p_i]x dtheta + dt = d_i
   // (p_i the landmark as the current weights put it; dtheta, dt a further turn and move in the
   // face's frame), solved with every weight in [0, 1]; the motion is updated and the step repeated.
+  // The weights' block of the normal equations, B^T B over the present landmarks, does not change
+  // from round to round: the whole face's (made once in build()) less the missing landmarks'.
+  std::vector<double> gram(gram_);
+  for (std::size_t i = 0; i < m; ++i) {
+    if (present[i] != 0) continue;
+    const glm::vec3* row = displacement_.data() + i * n;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (row[j] == glm::vec3(0.0F)) continue;
+      for (std::size_t k = 0; k < n; ++k) gram[j * n + k] -= glm::dot(glm::dvec3(row[j]), glm::dvec3(row[k]));
+    }
+  }
   std::vector<double> g(vars * vars), b(vars);
   std::vector<glm::dvec3> local(m);
   for (int round = 0; round < 20; ++round) {
@@ -384,24 +402,28 @@ Result<FrameSolve> FaceSolver::solve_frame(std::span<const glm::vec3> markers, s
     for (std::size_t i = 0; i < m; ++i) local[i] = back * (glm::dvec3(markers[i]) - translation);
     std::fill(g.begin(), g.end(), 0.0);
     std::fill(b.begin(), b.end(), 0.0);
-    std::vector<double> row(vars);
+    for (std::size_t j = 0; j < n; ++j) std::copy_n(gram.begin() + static_cast<std::ptrdiff_t>(j * n), n, g.begin() + static_cast<std::ptrdiff_t>(j * vars));
     for (std::size_t i = 0; i < m; ++i) {
       if (present[i] == 0) continue;
       const glm::dvec3 d = local[i] - glm::dvec3(neutral_[i]);
-      const glm::dvec3 p = rigid ? fitted(i) : glm::dvec3(0.0);
+      const glm::vec3* shape = displacement_.data() + i * n;
+      for (std::size_t j = 0; j < n; ++j) b[j] += glm::dot(glm::dvec3(shape[j]), d);
+      if (!rigid) continue;
+      // The motion's columns for this landmark's three rows: (dtheta x p)_c and dt_c, p where the
+      // weights put it; their products with the shapes' columns and with each other.
+      const glm::dvec3 p = fitted(i);
+      const double r[3][6] = {{0.0, p.z, -p.y, 1.0, 0.0, 0.0}, {-p.z, 0.0, p.x, 0.0, 1.0, 0.0}, {p.y, -p.x, 0.0, 0.0, 0.0, 1.0}};
       for (int c = 0; c < 3; ++c) {
-        for (std::size_t j = 0; j < n; ++j) row[j] = displacement_[i * n + j][c];
-        if (rigid) {
-          // (dtheta x p)_c as a row in dtheta
-          const glm::dvec3 e_cross[3] = {{0.0, p.z, -p.y}, {-p.z, 0.0, p.x}, {p.y, -p.x, 0.0}};  // d(dtheta x p)_c / d dtheta
-          for (int k = 0; k < 3; ++k) row[n + static_cast<std::size_t>(k)] = e_cross[c][k];
-          for (int k = 0; k < 3; ++k) row[n + 3 + static_cast<std::size_t>(k)] = k == c ? 1.0 : 0.0;
-        }
-        const double target = d[c];
-        for (std::size_t j = 0; j < vars; ++j) {
-          if (row[j] == 0.0) continue;
-          b[j] += row[j] * target;
-          for (std::size_t k = 0; k < vars; ++k) g[j * vars + k] += row[j] * row[k];
+        for (std::size_t a = 0; a < 6; ++a) {
+          const double ra = r[c][a];
+          if (ra == 0.0) continue;
+          b[n + a] += ra * d[c];
+          for (std::size_t j = 0; j < n; ++j) {
+            const double x = ra * shape[j][c];
+            g[(n + a) * vars + j] += x;
+            g[j * vars + n + a] += x;
+          }
+          for (std::size_t k = 0; k < 6; ++k) g[(n + a) * vars + n + k] += ra * r[c][k];
         }
       }
     }
@@ -424,7 +446,7 @@ Result<FrameSolve> FaceSolver::solve_frame(std::span<const glm::vec3> markers, s
     const glm::dquat dq = angle > 0.0 ? glm::angleAxis(angle, turn / angle) : glm::dquat(1.0, 0.0, 0.0, 0.0);
     translation += rotation * move;
     rotation = glm::normalize(rotation * dq);
-    if (angle < 1e-10 && glm::length(move) < 1e-10 && change < 1e-8) break;
+    if (angle < 1e-7 && glm::length(move) < 1e-7 && change < 1e-6) break;  // (0.1 um at the face, a millionth of a weight)
   }
   out.head_rotation = glm::quat(rotation);
   out.head_translation = glm::vec3(translation);

@@ -95,6 +95,7 @@ class FaceSolver {
   std::vector<glm::vec3> neutral_;          // per landmark
   std::vector<glm::vec3> displacement_;     // landmark x shape: shape j's displacement at landmark i ([i * S + j])
   std::vector<int> partner_;                // per shape: its exclusive partner, or -1
+  std::vector<double> gram_;                // B^T B over every landmark (shapes x shapes)
   int solve_weights(const std::vector<double>& g, const std::vector<double>& b, std::vector<double>& w) const;
 };
 
