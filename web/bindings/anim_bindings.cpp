@@ -15,6 +15,7 @@
 #include "kinema/anim/clip_json.h"
 #include "kinema/anim/gltf.h"
 #include "kinema/anim/rotation.h"
+#include "views.h"
 
 namespace kinema::web {
 namespace {
@@ -23,10 +24,6 @@ using namespace kinema::anim;
 
 emscripten::val view(const std::vector<float>& v) { return emscripten::val(emscripten::typed_memory_view(v.size(), v.data())); }
 emscripten::val view(const std::vector<double>& v) { return emscripten::val(emscripten::typed_memory_view(v.size(), v.data())); }
-
-std::vector<std::uint8_t> bytes_of(const emscripten::val& array) {
-  return emscripten::convertJSArrayToNumberVector<std::uint8_t>(array);
-}
 
 class AnimClip {
  public:

@@ -29,15 +29,13 @@
 #include "kinema/skeleton/ik.h"
 #include "kinema/skeleton/pose.h"
 #include "kinema/skeleton/skin.h"
+#include "views.h"
 
 namespace kinema::web {
 namespace {
 
 using namespace kinema::mocap;
 
-emscripten::val floats(const float* data, std::size_t n) { return emscripten::val(emscripten::typed_memory_view(n, data)); }
-
-std::vector<std::uint8_t> bytes_of(const emscripten::val& array) { return emscripten::convertJSArrayToNumberVector<std::uint8_t>(array); }
 
 std::optional<HumanBone> bone_at(int b) {
   if (b < 0 || b >= static_cast<int>(kHumanBoneCount)) return std::nullopt;
@@ -74,7 +72,7 @@ class MocapStudio {
   emscripten::val capture_positions(double t) {
     capture_sampler_->sample(t, capture_pose_);
     skeleton::local_to_model(capture_->skeleton, capture_pose_, capture_model_);
-    return positions_of(capture_model_);
+    return joint_positions_view(capture_model_, positions_);
   }
 
   // --- the character -------------------------------------------------------------------------------
@@ -195,13 +193,13 @@ class MocapStudio {
   /// Foot k's ankle every frame, x, y, z per frame (the character's model space).
   emscripten::val ankles(int k) const {
     const auto& a = ankles_[static_cast<std::size_t>(k) & 1U];
-    return floats(a.data(), a.size());
+    return float_view(a.data(), a.size());
   }
   /// How far each foot's ankle has slid over the ground (x, z) since its contact began, at frame f
   /// (0 when the foot is up): the skate shown live. [left, right].
   emscripten::val skate_at(int f) {
     scratch_.assign(2, 0.0F);
-    if (motion_.contacts.on.size() != 2 || f < 0 || f >= frame_count()) return floats(scratch_.data(), 2);
+    if (motion_.contacts.on.size() != 2 || f < 0 || f >= frame_count()) return float_view(scratch_.data(), 2);
     for (std::size_t k = 0; k < 2; ++k) {
       const auto& on = motion_.contacts.on[k];
       auto start = static_cast<std::size_t>(f);
@@ -211,7 +209,7 @@ class MocapStudio {
       const float* then = &ankles_[k][3 * start];
       scratch_[k] = std::hypot(now[0] - then[0], now[2] - then[2]);
     }
-    return floats(scratch_.data(), 2);
+    return float_view(scratch_.data(), 2);
   }
 
   /// The character's pose at time t (clamped to the motion); without a motion, the rest pose.
@@ -225,19 +223,10 @@ class MocapStudio {
     skeleton::local_to_model(character_->skeleton, pose_, model_);
   }
   /// The character's joints, x, y, z per joint (model space).
-  emscripten::val character_positions() { return positions_of(model_); }
+  emscripten::val character_positions() { return joint_positions_view(model_, positions_); }
   /// glTF skin s's skinning matrices, 16 floats per joint of the skin, in its order (what three.js's
   /// Skeleton.boneMatrices holds); null for a skin no mesh uses.
-  emscripten::val skin_matrices(int s) {
-    const skeleton::CharacterMesh* mesh = nullptr;
-    for (const skeleton::CharacterMesh& m : character_->meshes) {
-      if (m.gltf_skin == s) mesh = &m;
-    }
-    if (mesh == nullptr) return emscripten::val::null();
-    matrices_.resize(mesh->skin.joint_count());
-    skeleton::skinning_matrices(mesh->skin, model_, matrices_);
-    return floats(&matrices_[0][0][0], 16 * matrices_.size());
-  }
+  emscripten::val skin_matrices(int s) { return character_ ? skin_matrices_view(*character_, s, model_, matrices_) : emscripten::val::null(); }
 
   // --- export --------------------------------------------------------------------------------------
   /// The character with the motion as its one animation, "retargeted", as .glb bytes (what
@@ -279,14 +268,6 @@ class MocapStudio {
   std::string error() const { return error_; }
 
  private:
-  emscripten::val positions_of(const std::vector<glm::mat4>& model) {
-    positions_.resize(3 * model.size());
-    for (std::size_t j = 0; j < model.size(); ++j) {
-      for (int k = 0; k < 3; ++k) positions_[3 * j + static_cast<std::size_t>(k)] = model[j][3][k];
-    }
-    return floats(positions_.data(), positions_.size());
-  }
-
   std::optional<MotionCapture> capture_;
   std::string capture_name_;
   std::optional<skeleton::ClipSampler> capture_sampler_;

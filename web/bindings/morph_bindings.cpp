@@ -14,6 +14,7 @@
 
 #include "kinema/anim/gltf.h"
 #include "kinema/morph/blend_shapes.h"
+#include "views.h"
 
 namespace kinema::web {
 namespace {
@@ -26,10 +27,10 @@ emscripten::val view(const std::vector<T>& v) {
 class MorphMesh {
  public:
   /// A .gltf's sidecar file (a .bin), before load().
-  void add_file(const std::string& uri, const emscripten::val& bytes) { files_[uri] = emscripten::convertJSArrayToNumberVector<std::uint8_t>(bytes); }
+  void add_file(const std::string& uri, const emscripten::val& bytes) { files_[uri] = bytes_of(bytes); }
   /// Reads a .gltf or .glb and takes its first primitive with morph targets; '' or the error.
   std::string load(const std::string& name, const emscripten::val& bytes) {
-    auto file = anim::read_gltf_from_memory(name, emscripten::convertJSArrayToNumberVector<std::uint8_t>(bytes), files_);
+    auto file = anim::read_gltf_from_memory(name, bytes_of(bytes), files_);
     files_.clear();
     if (!file) return file.error().message;
     if (file->morph_primitives.empty()) return name + ": no mesh primitive has morph targets";

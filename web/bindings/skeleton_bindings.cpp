@@ -28,13 +28,13 @@
 #include "kinema/skeleton/ik_recipes.h"
 #include "kinema/skeleton/ik_solvers.h"
 #include "kinema/skeleton/pose.h"
+#include "views.h"
 
 namespace kinema::web {
 namespace {
 
 using namespace kinema::skeleton;
 
-emscripten::val floats(const float* data, std::size_t n) { return emscripten::val(emscripten::typed_memory_view(n, data)); }
 
 class IkRig {
  public:
@@ -87,7 +87,7 @@ class IkRig {
   emscripten::val rotation(int j) {
     const glm::quat& q = pose_.rotation[static_cast<std::size_t>(j)];
     scratch_ = {q.x, q.y, q.z, q.w};
-    return floats(scratch_.data(), 4);
+    return float_view(scratch_.data(), 4);
   }
 
   /// One solve from the current pose towards the targets: '' or what is wrong with the request.
@@ -126,22 +126,16 @@ class IkRig {
   }
 
   /// Model-space joint positions, x, y, z per joint.
-  emscripten::val positions() {
-    positions_.resize(3 * model_.size());
-    for (std::size_t j = 0; j < model_.size(); ++j) {
-      for (int c = 0; c < 3; ++c) positions_[3 * j + static_cast<std::size_t>(c)] = model_[j][3][c];
-    }
-    return floats(positions_.data(), positions_.size());
-  }
+  emscripten::val positions() { return joint_positions_view(model_, positions_); }
   /// Model matrices, 16 floats (column major) per joint.
-  emscripten::val matrices() { return floats(&model_[0][0][0], 16 * model_.size()); }
+  emscripten::val matrices() { return float_view(&model_[0][0][0], 16 * model_.size()); }
   /// Joint j's limit: kind (0 free, 1 hinge, 2 ball), axis xyz, up xyz, min, max, swing x y, twist
   /// min max, stiffness.
   emscripten::val limit(int j) {
     const JointLimit& l = file_.limits[static_cast<std::size_t>(j)];
     scratch_ = {static_cast<float>(l.kind), l.axis.x, l.axis.y, l.axis.z, l.up.x, l.up.y, l.up.z, l.min, l.max,
                 l.swing.x, l.swing.y, l.twist_min, l.twist_max, l.stiffness};
-    return floats(scratch_.data(), scratch_.size());
+    return float_view(scratch_.data(), scratch_.size());
   }
   /// The model rotation of joint j's rest frame (its parent's model rotation times its rest
   /// rotation), [x, y, z, w]: where its limit's axes are.
@@ -150,7 +144,7 @@ class IkRig {
     const int p = file_.skeleton.parents()[i];
     const glm::quat q = (p < 0 ? glm::quat(1, 0, 0, 0) : model_rotation(model_, p)) * file_.skeleton.rest_pose().rotation[i];
     scratch_ = {q.x, q.y, q.z, q.w};
-    return floats(scratch_.data(), 4);
+    return float_view(scratch_.data(), 4);
   }
 
  private:
@@ -194,10 +188,10 @@ struct Ground {
 class Figure {
  public:
   /// A .gltf's sidecar file (a .bin), before load().
-  void add_file(const std::string& uri, const emscripten::val& bytes) { files_[uri] = emscripten::convertJSArrayToNumberVector<std::uint8_t>(bytes); }
+  void add_file(const std::string& uri, const emscripten::val& bytes) { files_[uri] = bytes_of(bytes); }
   /// Reads a skinned .gltf or .glb; '' or the error.
   std::string load(const std::string& name, const emscripten::val& bytes) {
-    const auto data = emscripten::convertJSArrayToNumberVector<std::uint8_t>(bytes);
+    const auto data = bytes_of(bytes);
     auto file = anim::read_gltf_from_memory(name, data, files_);
     files_.clear();
     if (!file) return file.error().message;
@@ -232,7 +226,7 @@ class Figure {
     glm::vec3 f(knee_pole_.x, 0.0F, knee_pole_.z);
     f = glm::length(f) > 1e-5F ? glm::normalize(f) : glm::vec3(0, 0, 1);
     scratch_ = {f.x, f.y, f.z};
-    return floats(scratch_.data(), 3);
+    return float_view(scratch_.data(), 3);
   }
 
   void set_ground(float amplitude, float wavelength, float tilt) { ground_ = {amplitude, std::max(wavelength, 0.05F), tilt}; }
@@ -283,16 +277,11 @@ class Figure {
       const glm::vec3 a(model_[static_cast<std::size_t>(leg[2])][3]);
       scratch_.push_back(a.y - ground_.height(a.x, a.z));
     }
-    return floats(scratch_.data(), scratch_.size());
+    return float_view(scratch_.data(), scratch_.size());
   }
 
   /// Skin s's skinning matrices, 16 floats per joint of the glTF skin, in its order.
-  emscripten::val skin_matrices(int s) {
-    const CharacterMesh* mesh = mesh_of(s);
-    matrices_.resize(mesh != nullptr ? mesh->skin.joint_count() : 0);
-    if (mesh != nullptr) skinning_matrices(mesh->skin, model_, matrices_);
-    return matrices_.empty() ? emscripten::val::null() : floats(&matrices_[0][0][0], 16 * matrices_.size());
-  }
+  emscripten::val skin_matrices(int s) { return skin_matrices_view(c_, s, model_, matrices_); }
   int mesh_count() const { return static_cast<int>(c_.meshes.size()); }
   int mesh_vertex_count(int m) const { return static_cast<int>(c_.meshes[static_cast<std::size_t>(m)].skin.vertex_count()); }
   int mesh_node(int m) const { return c_.meshes[static_cast<std::size_t>(m)].node; }
@@ -304,24 +293,12 @@ class Figure {
     positions_.resize(3 * mesh.skin.vertex_count());
     skin_vertices(mesh.skin, method == "dual-quaternion" ? SkinningMethod::DualQuaternionKavan2007 : SkinningMethod::LinearBlend, matrices,
                   positions_);
-    return floats(positions_.data(), positions_.size());
+    return float_view(positions_.data(), positions_.size());
   }
   /// World joint positions, x, y, z per skeleton joint.
-  emscripten::val joint_positions() {
-    positions_.resize(3 * model_.size());
-    for (std::size_t j = 0; j < model_.size(); ++j) {
-      for (int k = 0; k < 3; ++k) positions_[3 * j + static_cast<std::size_t>(k)] = model_[j][3][k];
-    }
-    return floats(positions_.data(), positions_.size());
-  }
+  emscripten::val joint_positions() { return joint_positions_view(model_, positions_); }
 
  private:
-  const CharacterMesh* mesh_of(int s) const {
-    for (const CharacterMesh& m : c_.meshes) {
-      if (m.gltf_skin == s) return &m;
-    }
-    return nullptr;
-  }
   int find_suffix(const std::string& suffix) const {
     const auto names = c_.skeleton.names();
     for (std::size_t j = 0; j < names.size(); ++j) {
