@@ -147,6 +147,19 @@ double decode_component(const unsigned char* p, int component_type) {
   }
 }
 
+// An unsigned integer of `size` bytes (1, 2 or 4) at p.
+std::uint32_t decode_unsigned(const unsigned char* p, int size) {
+  if (size == 1) return *p;
+  if (size == 2) {
+    std::uint16_t v;
+    std::memcpy(&v, p, 2);
+    return v;
+  }
+  std::uint32_t v;
+  std::memcpy(&v, p, 4);
+  return v;
+}
+
 // `bytes` bytes at `offset` of buffer view `view`: checked against the view and its buffer (a
 // sparse accessor's indices and values are tightly packed).
 Result<const unsigned char*> view_bytes(const Model& m, int view, std::size_t offset, std::size_t bytes, const std::string& where) {
@@ -214,19 +227,7 @@ Result<std::vector<double>> read_accessor(const Model& m, int index, int want_ty
   if (!values) return tl::unexpected(values.error());
   std::size_t previous = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    const unsigned char* p = *indices + k * static_cast<std::size_t>(isize);
-    std::size_t i = 0;
-    if (isize == 1) {
-      i = *p;
-    } else if (isize == 2) {
-      std::uint16_t v;
-      std::memcpy(&v, p, 2);
-      i = v;
-    } else {
-      std::uint32_t v;
-      std::memcpy(&v, p, 4);
-      i = v;
-    }
+    const std::size_t i = decode_unsigned(*indices + k * static_cast<std::size_t>(isize), isize);
     if (i >= a.count || (k > 0 && i <= previous)) {
       return fail(swhere + ".indices: index " + std::to_string(k) + " is " + std::to_string(i) +
                   (i >= a.count ? ", past the accessor's " + std::to_string(a.count) + " elements" : ", not above the one before (glTF requires strictly increasing indices)"));
@@ -262,18 +263,8 @@ Result<std::vector<std::uint32_t>> read_unsigned_accessor(const Model& m, int in
   if (a.base == nullptr) return out;
   for (std::size_t i = 0; i < a.count; ++i) {
     for (int c = 0; c < a.components; ++c) {
-      const unsigned char* p = a.base + i * a.stride + static_cast<std::size_t>(c * a.component_size);
-      std::uint32_t v = 0;
-      if (a.component_size == 1) {
-        v = *p;
-      } else if (a.component_size == 2) {
-        std::uint16_t s;
-        std::memcpy(&s, p, 2);
-        v = s;
-      } else {
-        std::memcpy(&v, p, 4);
-      }
-      out[i * static_cast<std::size_t>(a.components) + static_cast<std::size_t>(c)] = v;
+      out[i * static_cast<std::size_t>(a.components) + static_cast<std::size_t>(c)] =
+          decode_unsigned(a.base + i * a.stride + static_cast<std::size_t>(c * a.component_size), a.component_size);
     }
   }
   return out;
@@ -287,6 +278,12 @@ int morph_target_count(const Model& m, const tinygltf::Node& node) {
     if (!mesh.primitives.empty()) return static_cast<int>(mesh.primitives[0].targets.size());
   }
   return 0;
+}
+
+// The accessor of a primitive's (or morph target's) attribute, or -1.
+int attribute_accessor(const std::map<std::string, int>& attributes, const std::string& name) {
+  auto it = attributes.find(name);
+  return it == attributes.end() ? -1 : it->second;
 }
 
 // A VEC3 accessor with one element per vertex (normals, morph displacements), as floats.
@@ -366,10 +363,7 @@ Status convert_skins(const Model& m, GltfAnimations& out) {
       out_prim.skin = node.skin;
       out_prim.name = mesh.name;
       out_prim.mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
-      const auto attribute = [&](const std::string& name) {
-        auto it = prim.attributes.find(name);
-        return it == prim.attributes.end() ? -1 : it->second;
-      };
+      const auto attribute = [&](const std::string& name) { return attribute_accessor(prim.attributes, name); };
       const int position = attribute("POSITION");
       if (position < 0) return fail(at + ".attributes: a skinned primitive needs POSITION");
       auto positions = read_accessor(m, position, TINYGLTF_TYPE_VEC3, false);
@@ -446,24 +440,20 @@ Status convert_morphs(const Model& m, GltfAnimations& out) {
       out_prim.name = mesh.name;
       out_prim.target_names = names;
       out_prim.weights = mesh.weights;
-      const auto attribute = [](const std::map<std::string, int>& attributes, const std::string& name) {
-        auto it = attributes.find(name);
-        return it == attributes.end() ? -1 : it->second;
-      };
-      const int position = attribute(prim.attributes, "POSITION");
+      const int position = attribute_accessor(prim.attributes, "POSITION");
       if (position < 0) return fail(at + ".attributes: a primitive with morph targets needs POSITION");
       auto positions = read_accessor(m, position, TINYGLTF_TYPE_VEC3, false);
       if (!positions) return tl::unexpected(positions.error().within(at + ".attributes.POSITION"));
       out_prim.positions.assign(positions->begin(), positions->end());
       const std::size_t vertices = positions->size() / 3;
       const auto vec3s = [&](int accessor, const std::string& field) { return read_vertex_vec3s(m, accessor, vertices, field); };
-      if (const int normal = attribute(prim.attributes, "NORMAL"); normal >= 0) {
+      if (const int normal = attribute_accessor(prim.attributes, "NORMAL"); normal >= 0) {
         auto normals = vec3s(normal, at + ".attributes.NORMAL");
         if (!normals) return tl::unexpected(normals.error());
         out_prim.normals = std::move(*normals);
       }
       bool any_normals = false;
-      for (const auto& target : prim.targets) any_normals = any_normals || attribute(target, "NORMAL") >= 0;
+      for (const auto& target : prim.targets) any_normals = any_normals || attribute_accessor(target, "NORMAL") >= 0;
       // Every target is expanded to a displacement per vertex: refuse what cannot be meant.
       if (prim.targets.size() * vertices * (any_normals ? 6 : 3) > (std::size_t{1} << 27)) {
         return fail(at + ".targets: " + std::to_string(prim.targets.size()) + " targets of " + std::to_string(vertices) +
@@ -471,7 +461,7 @@ Status convert_morphs(const Model& m, GltfAnimations& out) {
       }
       for (std::size_t t = 0; t < prim.targets.size(); ++t) {
         const std::string tat = at + ".targets[" + std::to_string(t) + "]";
-        const int tp = attribute(prim.targets[t], "POSITION"), tn = attribute(prim.targets[t], "NORMAL");
+        const int tp = attribute_accessor(prim.targets[t], "POSITION"), tn = attribute_accessor(prim.targets[t], "NORMAL");
         std::vector<float> dp(3 * vertices, 0.0F), dn;
         if (tp >= 0) {
           auto d = vec3s(tp, tat + ".POSITION");
