@@ -2,30 +2,22 @@
 // SPDX-FileCopyrightText: Kinema contributors
 #include "kinema/mocap/retarget_motion.h"
 
-#include <algorithm>
 #include <cmath>
 #include <string>
-
-#include "kinema/skeleton/clip_binding.h"
 
 namespace kinema::mocap {
 
 Result<RetargetedMotion> retarget_motion(const Retargeter& retargeter, const anim::Clip& capture, const BoneMap& target_map, double frame_time, const MotionCleanup& cleanup) {
-  if (!(frame_time > 0.0) || !std::isfinite(frame_time)) return fail("retarget: the frame time must be above 0 seconds");
   if (!(cleanup.filter >= 0.0) || !std::isfinite(cleanup.filter)) return fail("retarget: the filter's cutoff must be 0 (off) or above");
-  const double duration = std::max(0.0, capture.duration());
-  const double frames = std::floor(duration / frame_time + 1e-6) + 1.0;
-  if (frames > 1e7) return fail("retarget: more than 10 million frames");
+  // The capture every frame_time seconds (sample_poses checks the frame time and the frame count),
+  // each pose retargeted.
+  auto source = sample_poses(retargeter.source(), capture, frame_time);
+  if (!source) return fail("retarget: " + source.error().message);
   const skeleton::Skeleton& target = retargeter.target();
   RetargetedMotion out;
   out.poses.frame_time = frame_time;
-  out.poses.frames.resize(static_cast<std::size_t>(frames));
-  skeleton::ClipSampler sampler(retargeter.source(), capture);
-  skeleton::Pose source_pose;
-  for (std::size_t f = 0; f < out.poses.frames.size(); ++f) {
-    sampler.sample(std::min(static_cast<double>(f) * frame_time, duration), source_pose);
-    retargeter.retarget(source_pose, out.poses.frames[f]);
-  }
+  out.poses.frames.resize(source->frames.size());
+  for (std::size_t f = 0; f < source->frames.size(); ++f) retargeter.retarget(source->frames[f], out.poses.frames[f]);
   if (cleanup.filter > 0.0) {
     if (auto ok = filter_poses(target, out.poses, cleanup.filter); !ok) return fail("filter: " + ok.error().message);
   }
