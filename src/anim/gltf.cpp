@@ -8,6 +8,7 @@
 #include <functional>
 #include <map>
 #include <set>
+#include <span>
 #include <sstream>
 
 #include <glm/gtx/matrix_decompose.hpp>
@@ -67,6 +68,22 @@ struct AccessorBytes {
   bool normalized = false;
 };
 
+// Buffer view `view`'s bytes, checked against its buffer (where a missing or short .bin shows).
+Result<std::span<const unsigned char>> view_span(const Model& m, int view, const std::string& where) {
+  if (view < 0 || view >= static_cast<int>(m.bufferViews.size())) return fail(where + ": bufferView " + std::to_string(view) + " does not exist");
+  const tinygltf::BufferView& v = m.bufferViews[static_cast<std::size_t>(view)];
+  if (v.buffer < 0 || v.buffer >= static_cast<int>(m.buffers.size())) {
+    return fail(where + ": bufferView " + std::to_string(view) + " names buffer " + std::to_string(v.buffer) + ", which does not exist");
+  }
+  const std::vector<unsigned char>& data = m.buffers[static_cast<std::size_t>(v.buffer)].data;
+  if (v.byteOffset > data.size() || v.byteLength > data.size() - v.byteOffset) {
+    return fail(where + ": bufferView " + std::to_string(view) + " (" + std::to_string(v.byteLength) + " bytes at " + std::to_string(v.byteOffset) +
+                ") runs past the end of buffer " + std::to_string(v.buffer) + " (" + std::to_string(data.size()) +
+                " bytes; is a .bin file missing or short?)");
+  }
+  return std::span<const unsigned char>(data.data() + v.byteOffset, v.byteLength);
+}
+
 // `components_ok` says what is wrong with the accessor's component type ("" when nothing is); it is
 // asked before the bytes are checked, so that a wrong type is named as such.
 template <class ComponentsOk>
@@ -94,20 +111,9 @@ Result<AccessorBytes> accessor_bytes(const Model& m, int index, int want_type, c
     }
     return out;
   }
-  if (a.bufferView >= static_cast<int>(m.bufferViews.size())) {
-    return fail(where + ": bufferView " + std::to_string(a.bufferView) + " does not exist");
-  }
+  auto bytes = view_span(m, a.bufferView, where);
+  if (!bytes) return tl::unexpected(bytes.error());
   const tinygltf::BufferView& view = m.bufferViews[static_cast<std::size_t>(a.bufferView)];
-  if (view.buffer < 0 || view.buffer >= static_cast<int>(m.buffers.size())) {
-    return fail(where + ": bufferView " + std::to_string(a.bufferView) + " names buffer " + std::to_string(view.buffer) +
-                ", which does not exist");
-  }
-  const std::vector<unsigned char>& data = m.buffers[static_cast<std::size_t>(view.buffer)].data;
-  if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset) {
-    return fail(where + ": bufferView " + std::to_string(a.bufferView) + " (" + std::to_string(view.byteLength) +
-                " bytes at " + std::to_string(view.byteOffset) + ") runs past the end of buffer " + std::to_string(view.buffer) +
-                " (" + std::to_string(data.size()) + " bytes; is a .bin file missing or short?)");
-  }
   const std::size_t element = static_cast<std::size_t>(out.components * out.component_size);
   out.stride = view.byteStride > 0 ? view.byteStride : element;
   if (out.stride < element) return fail(where + ": byteStride " + std::to_string(out.stride) + " is smaller than an element");
@@ -118,7 +124,7 @@ Result<AccessorBytes> accessor_bytes(const Model& m, int index, int want_type, c
                   ", which has " + std::to_string(view.byteLength));
     }
   }
-  out.base = data.data() + view.byteOffset + a.byteOffset;
+  out.base = bytes->data() + a.byteOffset;
   return out;
 }
 
@@ -160,20 +166,16 @@ std::uint32_t decode_unsigned(const unsigned char* p, int size) {
   return v;
 }
 
-// `bytes` bytes at `offset` of buffer view `view`: checked against the view and its buffer (a
-// sparse accessor's indices and values are tightly packed).
+// `bytes` bytes at `offset` of buffer view `view`, checked (a sparse accessor's indices and values
+// are tightly packed).
 Result<const unsigned char*> view_bytes(const Model& m, int view, std::size_t offset, std::size_t bytes, const std::string& where) {
-  if (view < 0 || view >= static_cast<int>(m.bufferViews.size())) return fail(where + ": bufferView " + std::to_string(view) + " does not exist");
-  const tinygltf::BufferView& v = m.bufferViews[static_cast<std::size_t>(view)];
-  if (v.buffer < 0 || v.buffer >= static_cast<int>(m.buffers.size())) {
-    return fail(where + ": bufferView " + std::to_string(view) + " names buffer " + std::to_string(v.buffer) + ", which does not exist");
-  }
-  const std::vector<unsigned char>& data = m.buffers[static_cast<std::size_t>(v.buffer)].data;
-  if (v.byteOffset > data.size() || v.byteLength > data.size() - v.byteOffset || offset > v.byteLength || bytes > v.byteLength - offset) {
+  auto span = view_span(m, view, where);
+  if (!span) return tl::unexpected(span.error());
+  if (offset > span->size() || bytes > span->size() - offset) {
     return fail(where + ": needs " + std::to_string(bytes) + " bytes at " + std::to_string(offset) + " of bufferView " + std::to_string(view) +
-                ", which has " + std::to_string(v.byteLength) + " (in a buffer of " + std::to_string(data.size()) + ")");
+                ", which has " + std::to_string(span->size()));
   }
-  return data.data() + v.byteOffset + offset;
+  return span->data() + offset;
 }
 
 // Reads an accessor as doubles (normalised integers decoded), sparse ones included: the base

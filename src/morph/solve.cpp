@@ -96,7 +96,6 @@ void box_qp(const std::vector<double>& g, const std::vector<double>& b, std::siz
       if (state[j] == kFree) free.push_back(j);
     }
     const std::size_t f = free.size();
-    bool moved = false;
     if (f > 0) {
       // G_FF x = b_F - G_FB w_B, by Cholesky.
       l.assign(f * f, 0.0);
@@ -158,7 +157,6 @@ void box_qp(const std::vector<double>& g, const std::vector<double>& b, std::siz
       }
       for (std::size_t r = 0; r < f; ++r) {
         const double next = w[free[r]] + alpha * (x[r] - w[free[r]]);
-        moved = moved || std::abs(next - w[free[r]]) > 1e-15;
         w[free[r]] = next;
       }
       if (blocking < f) {
@@ -183,7 +181,6 @@ void box_qp(const std::vector<double>& g, const std::vector<double>& b, std::siz
     }
     if (release == n) return;
     state[release] = kFree;
-    (void)moved;
   }
 }
 
@@ -192,7 +189,7 @@ void box_qp(const std::vector<double>& g, const std::vector<double>& b, std::siz
 Landmarks ict_landmarks(std::span<const std::uint32_t> vertices) {
   Landmarks out;
   for (std::size_t i = 0; i < vertices.size(); ++i) {
-    char name[16];
+    char name[32];
     std::snprintf(name, sizeof name, "landmark%02zu", i);
     out.names.emplace_back(name);
     out.vertices.push_back(vertices[i]);
