@@ -42,7 +42,16 @@ studio.addCharacterFile('RiggedFigure0.bin', fs.readFileSync(path.join(figureDir
 studio.loadCharacter('RiggedFigure.gltf', fs.readFileSync(path.join(figureDir, 'RiggedFigure.gltf')));
 studio.loadMap(1, fs.readFileSync(path.resolve(here, '../../scenes/mocap/riggedfigure.bone-map.json'), 'utf8'));
 const page = {};
-for (const [name, filter, fix] of [['plain', 0, false], ['cleaned', 8, true]]) {
+const options = [['plain', 0, false], ['cleaned', 8, true]];
+// Both first, a few times: whichever ran first otherwise paid for V8's tiering up of the module's
+// code (measured 8 to 16 ms against 5.7 for the same work run second).
+for (let k = 0; k < 5; k++) {
+  for (const [, filter, fix] of options) {
+    studio.setOptions(true, true, true, filter, fix, 30);
+    sink += studio.retarget().length;
+  }
+}
+for (const [name, filter, fix] of options) {
   studio.setOptions(true, true, true, filter, fix, 30);
   page[name] = ms(() => (sink += studio.retarget().length + studio.frameCount()), 1);
 }
