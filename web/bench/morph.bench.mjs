@@ -34,6 +34,9 @@ const face = new kinema.MorphMesh();
 if (face.load('ICTFace.glb', glb)) throw new Error('ICTFace.glb did not load');
 face.weights().set(weights);
 let sink = 0;
+// Both rows warmed first, many times: a row timed first otherwise pays for V8's tiering up of the
+// module's code (0.31 ms read where the same work timed second takes 0.24).
+for (let k = 0; k < 200; k++) face.evaluate(k % 2 === 0);
 const wasm = {
   positions: ms(() => { face.evaluate(false); sink += face.positions()[7]; }, 1),
   withNormals: ms(() => { face.evaluate(true); sink += face.normals()[7]; }, 1),
